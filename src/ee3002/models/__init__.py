@@ -1,0 +1,1 @@
+"""One module per lecture example; each exposes ``build() -> Model``."""

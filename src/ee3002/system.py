@@ -1,0 +1,503 @@
+"""The :class:`Model`: a lecture example's equations plus everything derived.
+
+A model is declared by its physics only: parameters, signals and the
+time-domain equations as the slides write them.  Transfer functions, state
+space and linearisations are derived from those equations by sympy
+(:mod:`ee3002.derive`) on first use and cached; numbers are substituted
+through lambdified functions, so a slider move costs microseconds, not a
+symbolic substitution.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import sympy as sp
+
+from ee3002 import derive
+from ee3002.parameter import Parameter, Signal
+from ee3002.printing import latex
+
+__all__ = ["Model"]
+
+#: Default number of time points in a step response.
+N_TIMEPTS = 1001
+
+
+class Model:
+    """A lecture model: equations of motion plus metadata.
+
+    Parameters
+    ----------
+    name : str
+        Registry name, e.g. ``"quarter_car"``.
+    title : str
+        Human-readable title.
+    parameters : sequence of Parameter
+        Physical parameters, in the order sliders show them.
+    inputs : sequence of Signal
+        Input signals, main input first.
+    outputs : sequence of Signal
+        Output signals, main output first.
+    equations : sequence of sympy.Eq
+        Time-domain equations as the lecture writes them.
+    t_final : float
+        Default duration of a step response [s].
+    internal : sequence of Signal, optional
+        Unknown signals that are neither inputs nor outputs (e.g. a gear's
+        mesh torque).
+    operating_point : dict, optional
+        ``{signal name: value}`` about which :meth:`tf`, :meth:`ss` and
+        :meth:`step` linearise a nonlinear model (default: all zero).
+    """
+
+    def __init__(self, name, title, parameters, inputs, outputs, equations, t_final,
+                 internal=(), operating_point=None):
+        self.name = name
+        self.title = title
+        self.parameters = {p.name: p for p in parameters}
+        self.signals = {sig.name: sig for sig in (*inputs, *outputs, *internal)}
+        self.inputs = tuple(sig.name for sig in inputs)
+        self.outputs = tuple(sig.name for sig in outputs)
+        self.internal = tuple(sig.name for sig in internal)
+        self.equations = list(equations)
+        self.t_final = float(t_final)
+        self.operating_point = dict(operating_point or {})
+        if len(self.equations) != len(self.outputs) + len(self.internal):
+            raise ValueError(f"{name}: need one equation per output or internal signal")
+
+    def __repr__(self):
+        return f"<ee3002 model {self.name!r}: {self.title}>"
+
+    # ------------------------------------------------------------------ signals
+    @property
+    def _unknowns(self):
+        return [self.signals[n].symbol for n in (*self.outputs, *self.internal)]
+
+    @property
+    def _input_symbols(self):
+        return [self.signals[n].symbol for n in self.inputs]
+
+    @property
+    def _all_signals(self):
+        return self._unknowns + self._input_symbols
+
+    @property
+    def _names(self):
+        return {sig.symbol: name for name, sig in self.signals.items()}
+
+    def _check_signal(self, name, kind):
+        valid = self.outputs if kind == "output" else self.inputs
+        if name is None:
+            return valid[0]
+        if name not in valid:
+            raise ValueError(
+                f"unknown {kind} {name!r} of model {self.name!r}; valid {kind}s: "
+                + ", ".join(repr(v) for v in valid)
+            )
+        return name
+
+    # --------------------------------------------------------------- parameters
+    def values(self, **params):
+        """Validated parameter values, defaults filling the rest.
+
+        Parameters
+        ----------
+        **params : float
+            Parameter values by name, in each parameter's unit.
+
+        Returns
+        -------
+        dict
+            ``{name: float}`` for every parameter, in declaration order.
+
+        Raises
+        ------
+        ValueError
+            For an unknown name or a non-physical value.
+        """
+        unknown = set(params) - set(self.parameters)
+        if unknown:
+            raise ValueError(
+                f"unknown parameter {sorted(unknown)[0]!r} of model {self.name!r}; "
+                "valid parameters: " + ", ".join(self.parameters)
+            )
+        return {
+            name: p.validate(params[name]) if name in params else p.default
+            for name, p in self.parameters.items()
+        }
+
+    @property
+    def _symbols(self):
+        return [p.symbol for p in self.parameters.values()]
+
+    def _zeros(self, values):
+        return frozenset(n for n, v in values.items() if v == 0.0)
+
+    # --------------------------------------------------------------- linearity
+    @functools.cached_property
+    def is_linear(self):
+        """``True`` when every equation is linear in the signals."""
+        flat = {}
+        for k, expr in enumerate(sorted(
+                set().union(*(r.atoms(sp.Derivative) for r in derive.residuals(self.equations))),
+                key=lambda d: -d.derivative_count)):
+            flat[expr] = sp.Symbol(f"_d{k}")
+        for k, f in enumerate(self._all_signals):
+            flat[f] = sp.Symbol(f"_f{k}")
+        exprs = [r.subs(list(flat.items())) for r in derive.residuals(self.equations)]
+        zs = list(flat.values())
+        return all(sp.diff(e, a, b) == 0 for e in exprs for a in zs for b in zs)
+
+    @functools.cached_property
+    def linear(self):
+        """The model itself if linear, else its linearisation about the
+        default operating point."""
+        return self if self.is_linear else self.linearize()
+
+    def linearize(self, **operating_point):
+        """Linear model about an equilibrium, by a symbolic Jacobian.
+
+        Parameters
+        ----------
+        **operating_point : float or sympy.Expr
+            Values of signals at the equilibrium, by name, e.g.
+            ``theta=math.pi``.  Unnamed signals are solved from the
+            equations with all derivatives zero (e.g. the holding torque
+            ``Tc = m g l sin(theta)``); unnamed states default to the model's
+            operating point, else zero.
+
+        Returns
+        -------
+        Model
+            Linear model whose signals are deviations from the operating
+            point; its ``operating_point`` holds the full equilibrium.
+
+        Raises
+        ------
+        ValueError
+            For an unknown signal name, a non-finite value, or a point that
+            is not an equilibrium.
+        """
+        for name, value in operating_point.items():
+            if name not in self.signals:
+                raise ValueError(
+                    f"unknown signal {name!r} of model {self.name!r}; valid signals: "
+                    + ", ".join(self.signals))
+            if not math.isfinite(float(value)):
+                raise ValueError(f"operating point {name} = {value!r} must be finite")
+        point = {**self.operating_point, **operating_point}
+        op = {}
+        for name, value in point.items():
+            op[self.signals[name].symbol] = sp.nsimplify(value, [sp.pi])
+        static = [r.subs({d: 0 for d in r.atoms(sp.Derivative)}) for r in
+                  derive.residuals(self.equations)]
+        static = [r.subs(op) for r in static]
+        free = [f for f in self._all_signals if f not in op]
+        # States (differentiated signals) default to zero; inputs and algebraic
+        # unknowns are solved for.
+        differentiated = {d.expr for r in derive.residuals(self.equations)
+                          for d in r.atoms(sp.Derivative)}
+        for f in free:
+            if f in differentiated and f not in self._input_symbols:
+                op[f] = sp.S.Zero
+        static = [sp.simplify(r.subs(op)) for r in static]
+        free = [f for f in self._all_signals if f not in op]
+        if free:
+            solution = sp.solve(static, free, dict=True)
+            if not solution:
+                raise ValueError(f"no equilibrium of {self.name!r} at {operating_point}")
+            op.update(solution[0])
+        residual = [sp.simplify(r.subs(op)) for r in static]
+        if any(r != 0 for r in residual):
+            raise ValueError(
+                f"{operating_point} is not an equilibrium of {self.name!r}: "
+                f"the equations leave {residual}")
+        equations = derive.linearize_equations(
+            self.equations, self._all_signals, self._input_symbols, op)
+        names = self._names
+        where = ", ".join(f"{names[f]} = {sp.sstr(v)}" for f, v in op.items())
+        model = Model(
+            name=self.name, title=f"{self.title}, linearised about {where}",
+            parameters=self.parameters.values(),
+            inputs=[self.signals[n] for n in self.inputs],
+            outputs=[self.signals[n] for n in self.outputs],
+            internal=[self.signals[n] for n in self.internal],
+            equations=equations, t_final=self.t_final)
+        model.operating_point = {names[f]: v for f, v in op.items()}
+        model.nonlinear = self
+        return model
+
+    # ----------------------------------------------------------- derivations
+    def _equations_with_zeros(self, zeros):
+        eqs = self.linear.equations
+        if zeros:
+            rules = {self.parameters[n].symbol: 0 for n in zeros}
+            eqs = [sp.Eq(eq.lhs.subs(rules), eq.rhs.subs(rules)) for eq in eqs]
+        return eqs
+
+    @functools.cache
+    def _transfer_matrix(self, zeros=frozenset()):
+        lin = self.linear
+        return derive.transfer_matrix(self._equations_with_zeros(zeros), lin._unknowns,
+                                      lin._input_symbols)
+
+    def transfer_function(self, output=None, input=None):
+        """Symbolic transfer function ``Y(s)/U(s)``, derived from the equations.
+
+        Parameters
+        ----------
+        output, input : str, optional
+            Signal names; default to the model's main output and input.
+
+        Returns
+        -------
+        sympy.Expr
+            Rational function of :data:`ee3002.derive.s`, symbolic in the
+            parameters, other inputs zero, zero initial conditions.  A
+            nonlinear model gives its linearisation about the default
+            operating point.
+        """
+        output = self._check_signal(output, "output")
+        input = self._check_signal(input, "input")
+        return self._transfer_matrix()[self.outputs.index(output), self.inputs.index(input)]
+
+    @functools.cache
+    def _tf_coefficients(self, zeros, output, input):
+        g = self._transfer_matrix(zeros)[self.outputs.index(output), self.inputs.index(input)]
+        num, den = sp.fraction(sp.cancel(g))
+        coeffs = [sp.Poly(num, derive.s).all_coeffs(), sp.Poly(den, derive.s).all_coeffs()]
+        return sp.lambdify(self._symbols, coeffs, "numpy")
+
+    def tf(self, output=None, input=None, **params):
+        """Numeric transfer function at the given parameter values.
+
+        Parameters
+        ----------
+        output, input : str, optional
+            Signal names; default to the main output and input.
+        **params : float
+            Parameter values by name (in their units); defaults fill the rest.
+
+        Returns
+        -------
+        control.TransferFunction
+            With a monic denominator.  Parameters equal to zero (``La=0``,
+            ``b=0``) are substituted before the derivation, so the order
+            drops as on the slides.
+        """
+        import control
+
+        output = self._check_signal(output, "output")
+        input = self._check_signal(input, "input")
+        values = self.values(**params)
+        num, den = (np.atleast_1d(np.asarray(c, dtype=float)) for c in
+                    self._tf_coefficients(self._zeros(values), output, input)(*values.values()))
+        lead = den[0]
+        return control.tf(num / lead, den / lead, inputs=input, outputs=output,
+                          name=f"{self.name}:{output}/{input}")
+
+    @functools.cache
+    def _state_space_form(self, zeros=frozenset()):
+        lin = self.linear
+        form = derive.first_order_form(self._equations_with_zeros(zeros), lin._unknowns,
+                                       lin._input_symbols, lin._names)
+        return derive.state_space(form, lin._input_symbols, list(lin.inputs))
+
+    def state_space(self, **params):
+        """Symbolic state-space form ``x' = A x + B u``, ``y = C x + D u``.
+
+        Parameters
+        ----------
+        **params : float
+            Only whether each is zero matters: zero parameters are
+            substituted before the derivation (``La=0`` drops the current
+            state of the DC motor).
+
+        Returns
+        -------
+        ee3002.derive.StateSpaceForm
+            Matrices symbolic in the parameters; ``C`` and ``D`` have a row
+            per output, then per internal signal.
+        """
+        return self._state_space_form(self._zeros(self.values(**params)))
+
+    @functools.cache
+    def _ss_function(self, zeros):
+        form = self._state_space_form(zeros)
+        return sp.lambdify(self._symbols, [form.A, form.B, form.C, form.D], "numpy")
+
+    def ss_matrices(self, **params):
+        """Numeric ``A, B, C, D`` (outputs only) and the state names.
+
+        Parameters
+        ----------
+        **params : float
+            Parameter values by name; defaults fill the rest.
+
+        Returns
+        -------
+        A, B, C, D : numpy.ndarray
+            Float matrices; ``C`` and ``D`` have one row per output.
+        states : tuple of str
+            State names.
+        """
+        values = self.values(**params)
+        zeros = self._zeros(values)
+        n_out, n_in = len(self.outputs), len(self.inputs)
+        a, b, c, d = self._ss_function(zeros)(*values.values())
+        n = len(self._state_space_form(zeros).state_names)
+        n_all = n_out + len(self.internal)
+        a = np.asarray(a, dtype=float).reshape(n, n)
+        b = np.asarray(b, dtype=float).reshape(n, n_in)
+        c = np.asarray(c, dtype=float).reshape(n_all, n)[:n_out]
+        d = np.asarray(d, dtype=float).reshape(n_all, n_in)[:n_out]
+        return a, b, c, d, self._state_space_form(zeros).state_names
+
+    def ss(self, **params):
+        """Numeric state space with every input and output.
+
+        Parameters
+        ----------
+        **params : float
+            Parameter values by name; defaults fill the rest.
+
+        Returns
+        -------
+        control.StateSpace
+            Named inputs, outputs and states.  A nonlinear model gives its
+            linearisation about the default operating point.
+        """
+        import control
+
+        a, b, c, d, states = self.ss_matrices(**params)
+        return control.ss(a, b, c, d, inputs=list(self.inputs), outputs=list(self.outputs),
+                          states=list(states), name=self.name)
+
+    # ------------------------------------------------------------ simulation
+    def default_timepts(self, t_final=None):
+        """Uniform time points from 0 to `t_final` [s].
+
+        Parameters
+        ----------
+        t_final : float, optional
+            End time [s]; defaults to the model's ``t_final``.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``N_TIMEPTS`` points.
+        """
+        t_final = self.t_final if t_final is None else float(t_final)
+        if not (math.isfinite(t_final) and t_final > 0):
+            raise ValueError(f"t_final = {t_final!r} s must be finite and > 0 s")
+        return np.linspace(0.0, t_final, N_TIMEPTS)
+
+    def step(self, timepts=None, t_final=None, output=None, input=None, amplitude=1.0,
+             linear=True, **params):
+        """Step response from rest.
+
+        Parameters
+        ----------
+        timepts : array_like, optional
+            Times [s], increasing from 0; exactly these are returned.
+        t_final : float, optional
+            End time [s] when `timepts` is not given; defaults to the
+            model's ``t_final``.
+        output, input : str, optional
+            Signal names; default to the main output and input.
+        amplitude : float, optional
+            Size of the step, in the input's unit.
+        linear : bool, optional
+            For a nonlinear model, ``False`` integrates the nonlinear
+            equations (DOP853, rtol 1e-11); ``True`` (default) uses the
+            linearisation.  Linear models always use the exact route.
+        **params : float
+            Parameter values by name; defaults fill the rest.
+
+        Returns
+        -------
+        control.TimeResponseData
+            ``.time`` [s] and ``.outputs`` in the output's unit.  Linear
+            responses come from python-control's matrix-exponential
+            solution, exact at the samples even for stiff models.
+        """
+        import control
+
+        output = self._check_signal(output, "output")
+        input = self._check_signal(input, "input")
+        amplitude = float(amplitude)
+        if not math.isfinite(amplitude):
+            raise ValueError(f"amplitude = {amplitude!r} must be finite")
+        if timepts is None:
+            timepts = self.default_timepts(t_final)
+        timepts = np.asarray(timepts, dtype=float)
+        if timepts.ndim != 1 or timepts.size < 2 or np.any(np.diff(timepts) <= 0) \
+                or not np.all(np.isfinite(timepts)):
+            raise ValueError("timepts must be finite, increasing, with at least 2 points [s]")
+        if not linear and not self.is_linear:
+            return self._nonlinear_step(timepts, output, input, amplitude, self.values(**params))
+        a, b, c, d, states = self.ss_matrices(**params)
+        i, o = self.inputs.index(input), self.outputs.index(output)
+        sub = control.ss(a, b[:, [i]], c[[o], :], d[[o]][:, [i]], inputs=[input],
+                         outputs=[output], states=list(states))
+        resp = control.forced_response(sub, timepts, amplitude * np.ones_like(timepts))
+        return control.TimeResponseData(
+            resp.time, resp.outputs, resp.states, resp.inputs, issiso=True,
+            output_labels=[output], input_labels=[input], state_labels=list(states),
+            title=f"{self.title}: step of {amplitude:g} {self.signals[input].unit} in {input}",
+            sysname=self.name, params=self.values(**params))
+
+    # ----------------------------------------------------- nonlinear model
+    @functools.cached_property
+    def nonlinear_form(self):
+        """:class:`ee3002.derive.FirstOrderForm` of the full equations."""
+        return derive.first_order_form(self.equations, self._unknowns, self._input_symbols,
+                                       self._names)
+
+    @functools.cached_property
+    def _nonlinear_functions(self):
+        form = self.nonlinear_form
+        args = [sp.Matrix(form.states), sp.Matrix(form.inputs), *self._symbols]
+        return (sp.lambdify(args, form.rhs, "numpy"),
+                sp.lambdify(args, form.outputs, "numpy"))
+
+    def _nonlinear_step(self, timepts, output, input, amplitude, values):
+        import control
+        from scipy.integrate import solve_ivp
+
+        form = self.nonlinear_form
+        rhs, out = self._nonlinear_functions
+        base = self.linear.operating_point
+        numbers = {k: float(sp.sympify(v).subs(
+            {p.symbol: values[n] for n, p in self.parameters.items()})) for k, v in base.items()}
+        x0 = [numbers.get(self._names.get(sig, ""), 0.0) for sig in form.state_signals]
+        u = np.array([numbers.get(n, 0.0) for n in self.inputs], dtype=float)
+        u[self.inputs.index(input)] += amplitude
+        params = list(values.values())
+        sol = solve_ivp(lambda _t, x: np.ravel(rhs(x, u, *params)), (timepts[0], timepts[-1]),
+                        x0, method="DOP853", t_eval=timepts, rtol=1e-11, atol=1e-12)
+        if not sol.success:
+            raise RuntimeError(f"integration of {self.name} failed: {sol.message}")
+        k = self.outputs.index(output)
+        y = np.array([np.ravel(out(x, u, *params))[k] for x in sol.y.T])
+        return control.TimeResponseData(
+            sol.t, y, sol.y, np.full_like(sol.t, u[self.inputs.index(input)]), issiso=True,
+            output_labels=[output], input_labels=[input], state_labels=list(form.state_names),
+            title=f"{self.title} (nonlinear): step of {amplitude:g} "
+                  f"{self.signals[input].unit} in {input}",
+            sysname=self.name, params=values)
+
+    # --------------------------------------------------------------- display
+    def equations_latex(self):
+        """The time-domain equations as one LaTeX ``aligned`` block.
+
+        Returns
+        -------
+        str
+            LaTeX, in the lecture's dot notation.
+        """
+        rows = [rf"{latex(eq.lhs)} &= {latex(eq.rhs)}" for eq in self.equations]
+        return r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}"
