@@ -63,4 +63,4 @@ def model(name):
     """
     if name not in NAMES:
         raise ValueError(f"unknown model {name!r}; valid models: " + ", ".join(NAMES))
-    return importlib.import_module(f"ee3002.models.{name}").build()
+    return importlib.import_module(f"ee3002.examples.{name}").build()

@@ -59,3 +59,41 @@ def latex(expr, **settings):
     '\\\\theta + \\\\ddot{\\\\theta}'
     """
     return _LecturePrinter(settings).doprint(expr)
+
+
+_GREEK = {
+    "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε", "zeta": "ζ",
+    "eta": "η", "theta": "θ", "kappa": "κ", "lambda": "λ", "mu": "μ", "nu": "ν", "xi": "ξ",
+    "pi": "π", "rho": "ρ", "sigma": "σ", "tau": "τ", "phi": "φ", "chi": "χ", "psi": "ψ",
+    "omega": "ω", "Theta": "Θ", "Omega": "Ω", "Delta": "Δ", "Phi": "Φ",
+}
+
+
+def html_symbol(symbol):
+    """HTML for a symbol or signal name: ``m1`` -> ``<i>m</i><sub>1</sub>``.
+
+    Parameters
+    ----------
+    symbol : sympy.Symbol, sympy.Function or str
+        A parameter symbol, a signal ``f(t)`` or a symbol name.  Names
+        follow sympy's convention: ``base_sub`` or trailing digits, Greek
+        letters spelled out.
+
+    Returns
+    -------
+    str
+        Italic base (upright for Greek) with a subscript.
+
+    Examples
+    --------
+    >>> html_symbol("k_s"), html_symbol("theta_L"), html_symbol("I1")
+    ('<i>k</i><sub>s</sub>', 'θ<sub>L</sub>', '<i>I</i><sub>1</sub>')
+    """
+    if not isinstance(symbol, str):
+        symbol = symbol.func.__name__ if hasattr(symbol, "func") and symbol.args else str(symbol)
+    base, _, sub = symbol.partition("_")
+    if not sub:
+        digits = len(base) - len(base.rstrip("0123456789"))
+        base, sub = (base[:-digits], base[-digits:]) if digits and digits < len(base) else (base, "")
+    base = _GREEK.get(base, f"<i>{base}</i>")
+    return f"{base}<sub>{_GREEK.get(sub, sub)}</sub>" if sub else base

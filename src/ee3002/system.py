@@ -51,10 +51,16 @@ class Model:
     operating_point : dict, optional
         ``{signal name: value}`` about which :meth:`tf`, :meth:`ss` and
         :meth:`step` linearise a nonlinear model (default: all zero).
+    step_amplitude : float, optional
+        Typical step size for plots and explorers, in the main input's unit
+        (e.g. 500 N for the cruise control).
+    step_bounds : tuple of float, optional
+        Range of the explorers' step-size slider; default
+        ``(0, 4 * step_amplitude)``.
     """
 
     def __init__(self, name, title, parameters, inputs, outputs, equations, t_final,
-                 internal=(), operating_point=None):
+                 internal=(), operating_point=None, step_amplitude=1.0, step_bounds=None):
         self.name = name
         self.title = title
         self.parameters = {p.name: p for p in parameters}
@@ -65,6 +71,8 @@ class Model:
         self.equations = list(equations)
         self.t_final = float(t_final)
         self.operating_point = dict(operating_point or {})
+        self.step_amplitude = float(step_amplitude)
+        self.step_bounds = tuple(float(v) for v in (step_bounds or (0.0, 4 * step_amplitude)))
         if len(self.equations) != len(self.outputs) + len(self.internal):
             raise ValueError(f"{name}: need one equation per output or internal signal")
 
@@ -225,7 +233,8 @@ class Model:
             inputs=[self.signals[n] for n in self.inputs],
             outputs=[self.signals[n] for n in self.outputs],
             internal=[self.signals[n] for n in self.internal],
-            equations=equations, t_final=self.t_final)
+            equations=equations, t_final=self.t_final, step_amplitude=self.step_amplitude,
+            step_bounds=self.step_bounds)
         model.operating_point = {names[f]: v for f, v in op.items()}
         model.nonlinear = self
         return model
@@ -491,6 +500,23 @@ class Model:
             sysname=self.name, params=values)
 
     # --------------------------------------------------------------- display
+    @property
+    def symbols(self):
+        """``{name: sympy symbol}`` for every parameter and signal."""
+        return {**{n: p.symbol for n, p in self.parameters.items()},
+                **{n: sig.symbol for n, sig in self.signals.items()}}
+
+    def laplace_equations(self):
+        """The (linearised) equations, Laplace-transformed with zero initial state.
+
+        Returns
+        -------
+        list of sympy.Eq
+            Equations in ``X(s)``, the first step of every derivation.
+        """
+        lin = self.linear
+        return derive.laplace_equations(lin.equations, lin._all_signals)
+
     def equations_latex(self):
         """The time-domain equations as one LaTeX ``aligned`` block.
 

@@ -25,7 +25,7 @@ E12 values in the 1 kΩ-1 MΩ range recommended for general-purpose op-amps
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import parameter, signal
+from ee3002.examples._build import parameter, signal
 
 
 def build():
@@ -45,7 +45,5 @@ def build():
     vo = signal("vo", "v_o", "V", "output voltage")
     R1, R2, RF = (p.symbol for p in (r1, r2, rf))
     equations = [sp.Eq(v1.symbol / R1 + v2.symbol / R2 + vo.symbol / RF, 0)]
-    model = Model("opamp_summer", "Op-amp summer", [r1, r2, rf], [v1, v2], [vo], equations,
-                  t_final=1.0)
-    model.step_amplitude = 1.0
-    return model
+    return Model("opamp_summer", "Op-amp summer", [r1, r2, rf], [v1, v2], [vo], equations,
+                  t_final=1.0, step_amplitude=1.0)

@@ -27,7 +27,7 @@ C. Bi, *Hard Disk Drive: Mechatronics and Control* (CRC, 2007), ch. 2.
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
+from ee3002.examples._build import d, parameter, signal
 
 
 def build():
@@ -54,7 +54,5 @@ def build():
         sp.Eq(I1 * d(T1, 2) + B * (d(T1) - d(T2)) + K * (T1 - T2), mc.symbol + md.symbol),
         sp.Eq(I2 * d(T2, 2) + B * (d(T2) - d(T1)) + K * (T2 - T1), 0),
     ]
-    model = Model("disk_drive", "Disk-drive read head", [i1, i2, k, b], [mc, md], [th2, th1],
-                  equations, t_final=2e-3)
-    model.step_amplitude = 1e-3
-    return model
+    return Model("disk_drive", "Disk-drive read head", [i1, i2, k, b], [mc, md], [th2, th1],
+                  equations, t_final=2e-3, step_amplitude=1e-3)

@@ -27,7 +27,7 @@ Circuits*, discuss the bridged-T notch).
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
+from ee3002.examples._build import d, parameter, signal
 
 
 def build():
@@ -51,7 +51,5 @@ def build():
         sp.Eq((V2 - V1) / R1 + (V2 - V3) / R2 + C1 * d(V2), 0),
         sp.Eq((V3 - V2) / R2 + C2 * (d(V3) - d(V1)), 0),
     ]
-    model = Model("bridged_tee", "Bridged-tee circuit", [r1, r2, c1, c2], [vi], [v3, v2],
-                  equations, t_final=10e-3)
-    model.step_amplitude = 1.0
-    return model
+    return Model("bridged_tee", "Bridged-tee circuit", [r1, r2, c1, c2], [vi], [v3, v2],
+                  equations, t_final=10e-3, step_amplitude=1.0)

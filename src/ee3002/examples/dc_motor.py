@@ -32,7 +32,7 @@ Ra = 4 Ω, La = 2.75e-6 H: a 60 rad/s mechanical pole beside a
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
+from ee3002.examples._build import d, parameter, signal
 
 
 def motor_parameters():
@@ -81,7 +81,5 @@ def build():
         sp.Eq(p["Jm"] * d(th, 2) + p["b"] * d(th), p["Kt"] * ia.symbol),
         sp.Eq(omega.symbol, d(th)),
     ]
-    model = Model("dc_motor", "DC motor", params, [va], [theta, omega, ia], equations,
-                  t_final=0.1)
-    model.step_amplitude = 1.0
-    return model
+    return Model("dc_motor", "DC motor", params, [va], [theta, omega, ia], equations,
+                  t_final=0.1, step_amplitude=1.0)

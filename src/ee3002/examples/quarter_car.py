@@ -34,7 +34,7 @@ m1 = 40 kg, m2 = 300 kg, ks = 20 kN/m, kw = 200 kN/m, b = 1500 N·s/m.
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
+from ee3002.examples._build import d, parameter, signal
 
 
 def build():
@@ -61,7 +61,5 @@ def build():
         sp.Eq(B * (d(Y) - d(X)) + KS * (Y - X) - KW * (X - R), M1 * d(X, 2)),
         sp.Eq(-KS * (Y - X) - B * (d(Y) - d(X)), M2 * d(Y, 2)),
     ]
-    model = Model("quarter_car", "Quarter-car suspension", [m1, m2, b, ks, kw], [r], [y, x],
-                  equations, t_final=3.0)
-    model.step_amplitude = 0.05
-    return model
+    return Model("quarter_car", "Quarter-car suspension", [m1, m2, b, ks, kw], [r], [y, x],
+                  equations, t_final=3.0, step_amplitude=0.05)

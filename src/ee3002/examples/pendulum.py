@@ -25,7 +25,7 @@ a 1 N·m step, 10 s.
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
+from ee3002.examples._build import d, parameter, signal
 
 
 def build():
@@ -47,7 +47,6 @@ def build():
     M, L, G = m.symbol, l.symbol, g.symbol
     th = theta.symbol
     equations = [sp.Eq(tc.symbol - M * G * L * sp.sin(th), M * L**2 * d(th, 2))]
-    model = Model("pendulum", "Pendulum", [m, l, g], [tc], [theta], equations,
-                  t_final=10.0, operating_point={"theta": 0})
-    model.step_amplitude = 1.0
-    return model
+    return Model("pendulum", "Pendulum", [m, l, g], [tc], [theta], equations,
+                  t_final=10.0, operating_point={"theta": 0}, step_amplitude=1.0,
+                  step_bounds=(0.0, 20.0))

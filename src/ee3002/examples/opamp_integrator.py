@@ -25,7 +25,7 @@ saturates near its supply rails; the ideal model does not.
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
+from ee3002.examples._build import d, parameter, signal
 
 
 def build():
@@ -41,7 +41,5 @@ def build():
     vin = signal("vin", "v_in", "V", "input voltage")
     vo = signal("vo", "v_o", "V", "output voltage")
     equations = [sp.Eq(vin.symbol / rin.symbol + c.symbol * d(vo.symbol), 0)]
-    model = Model("opamp_integrator", "Op-amp integrator", [rin, c], [vin], [vo], equations,
-                  t_final=1.0)
-    model.step_amplitude = 1.0
-    return model
+    return Model("opamp_integrator", "Op-amp integrator", [rin, c], [vin], [vo], equations,
+                  t_final=1.0, step_amplitude=1.0)

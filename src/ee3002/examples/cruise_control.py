@@ -24,7 +24,7 @@ System Modeling"), with their 500 N engine-force step.
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
+from ee3002.examples._build import d, parameter, signal
 
 
 def build():
@@ -46,7 +46,5 @@ def build():
         sp.Eq(M * d(x.symbol, 2) + B * d(x.symbol), u.symbol),
         sp.Eq(v.symbol, d(x.symbol)),
     ]
-    model = Model("cruise_control", "Cruise control", [m, b], [u], [v, x], equations,
-                  t_final=100.0)
-    model.step_amplitude = 500.0
-    return model
+    return Model("cruise_control", "Cruise control", [m, b], [u], [v, x], equations,
+                  t_final=100.0, step_amplitude=500.0)

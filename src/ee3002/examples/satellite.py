@@ -23,7 +23,7 @@ and Design* (3rd ed., 1999), ch. 11, on attitude-control sizing.
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
+from ee3002.examples._build import d, parameter, signal
 
 
 def build():
@@ -42,7 +42,5 @@ def build():
     theta = signal("theta", "theta", "rad", "attitude angle")
     equations = [sp.Eq(fc.symbol * arm.symbol + md.symbol,
                        inertia.symbol * d(theta.symbol, 2))]
-    model = Model("satellite", "Satellite attitude", [inertia, arm], [fc, md], [theta],
-                  equations, t_final=10.0)
-    model.step_amplitude = 1.0
-    return model
+    return Model("satellite", "Satellite attitude", [inertia, arm], [fc, md], [theta],
+                  equations, t_final=10.0, step_amplitude=1.0)

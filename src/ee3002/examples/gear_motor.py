@@ -19,7 +19,7 @@ teeth keep theta_m = N theta_L::
 Eliminating tau and theta_m gives the reflected-inertia form
 (Jm N^2 + JL) theta_L'' + (b N^2 + bL) theta_L' = N Kt ia.
 
-Defaults: the DC motor of :mod:`ee3002.models.dc_motor` with a 10:1
+Defaults: the DC motor of :mod:`ee3002.examples.dc_motor` with a 10:1
 gearbox driving JL = 5e-4 kg·m^2, bL = 1e-4 N·m·s/rad, so that the load's
 inertia reflected to the motor, JL/N^2 = 5e-6 kg·m^2, is of the order of
 the rotor's own, the case where the gear ratio matters most.
@@ -28,8 +28,8 @@ the rotor's own, the case where the gear ratio matters most.
 import sympy as sp
 
 from ee3002.system import Model
-from ee3002.models._build import d, parameter, signal
-from ee3002.models.dc_motor import armature_equation, motor_parameters
+from ee3002.examples._build import d, parameter, signal
+from ee3002.examples.dc_motor import armature_equation, motor_parameters
 
 
 def build():
@@ -63,7 +63,6 @@ def build():
         sp.Eq(tm, p["N"] * tl),
         sp.Eq(omega_l.symbol, d(tl)),
     ]
-    model = Model("gear_motor", "DC gear motor", params, [va],
-                  [theta_l, omega_l, theta_m, ia], equations, t_final=0.25, internal=[tau])
-    model.step_amplitude = 1.0
-    return model
+    return Model("gear_motor", "DC gear motor", params, [va],
+                  [theta_l, omega_l, theta_m, ia], equations, t_final=0.25, internal=[tau],
+                  step_amplitude=1.0)
