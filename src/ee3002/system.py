@@ -24,6 +24,9 @@ __all__ = ["Model"]
 
 #: Default number of time points in a step response.
 N_TIMEPTS = 1001
+#: Fastest pole times sample interval beyond which a structural parameter
+#: (e.g. ``La``) counts as zero in :meth:`Model.step`.
+STIFF_LIMIT = 1e8
 
 
 class Model:
@@ -411,7 +414,8 @@ class Model:
         Parameters
         ----------
         timepts : array_like, optional
-            Times [s], increasing from 0; exactly these are returned.
+            Times [s], increasing, ``>= 0``; exactly these are returned.
+            The step is applied at ``t = 0`` to the system at rest.
         t_final : float, optional
             End time [s] when `timepts` is not given; defaults to the
             model's ``t_final``.
@@ -431,7 +435,10 @@ class Model:
         control.TimeResponseData
             ``.time`` [s] and ``.outputs`` in the output's unit.  Linear
             responses come from python-control's matrix-exponential
-            solution, exact at the samples even for stiff models.
+            solution, exact at the samples even for stiff models; an
+            inductance so small that its pole is over 1e8 times faster than
+            the sampling is taken as zero (singular perturbation, below
+            1e-10 relative change).
         """
         import control
 
@@ -444,20 +451,66 @@ class Model:
             timepts = self.default_timepts(t_final)
         timepts = np.asarray(timepts, dtype=float)
         if timepts.ndim != 1 or timepts.size < 2 or np.any(np.diff(timepts) <= 0) \
-                or not np.all(np.isfinite(timepts)):
-            raise ValueError("timepts must be finite, increasing, with at least 2 points [s]")
+                or not np.all(np.isfinite(timepts)) or timepts[0] < 0:
+            raise ValueError("timepts must be finite, increasing from t >= 0 s (the step "
+                             "is applied at t = 0 s), with at least 2 points")
         if not linear and not self.is_linear:
             return self._nonlinear_step(timepts, output, input, amplitude, self.values(**params))
-        a, b, c, d, states = self.ss_matrices(**params)
+        a, b, c, d, states = self._stepping_matrices(timepts, params)
         i, o = self.inputs.index(input), self.outputs.index(output)
         sub = control.ss(a, b[:, [i]], c[[o], :], d[[o]][:, [i]], inputs=[input],
                          outputs=[output], states=list(states))
-        resp = control.forced_response(sub, timepts, amplitude * np.ones_like(timepts))
+        u = amplitude * np.ones_like(timepts)
+        uniform = np.allclose(np.diff(timepts), timepts[1] - timepts[0], rtol=1e-12, atol=0)
+        if uniform and timepts[0] == 0:
+            resp = control.forced_response(sub, timepts, u)
+            x, y = resp.states, resp.outputs
+        else:
+            x, y = _exact_step(sub, timepts, amplitude)
         return control.TimeResponseData(
-            resp.time, resp.outputs, resp.states, resp.inputs, issiso=True,
+            timepts, y, x, u, issiso=True,
             output_labels=[output], input_labels=[input], state_labels=list(states),
             title=f"{self.title}: step of {amplitude:g} {self.signals[input].unit} in {input}",
             sysname=self.name, params=self.values(**params))
+
+    @functools.cache
+    def structural_parameters(self, zeros=frozenset()):
+        """Parameters whose zero value lowers the model's order (``La``).
+
+        Parameters
+        ----------
+        zeros : frozenset of str, optional
+            Parameters already zero.
+
+        Returns
+        -------
+        tuple of str
+        """
+        order = len(self._state_space_form(zeros).state_names)
+        return tuple(
+            n for n, p in self.parameters.items()
+            if p.allow_zero and n not in zeros
+            and len(self._state_space_form(zeros | {n}).state_names) < order)
+
+    def _stepping_matrices(self, timepts, params):
+        """State space for :meth:`step`, with singular perturbation.
+
+        A structural parameter (:meth:`structural_parameters`) so small that
+        its pole is more than ``STIFF_LIMIT`` times faster than the sample
+        interval is taken as zero: double precision cannot resolve that mode
+        through the matrix exponential, and dropping it changes the samples
+        by less than 1e-10 relative (its time constant is below 1e-8 of a
+        sample interval).
+        """
+        a, b, c, d, states = self.ss_matrices(**params)
+        values = self.values(**params)
+        structural = self.structural_parameters(self._zeros(values))
+        if structural and a.size:
+            dt = float(np.min(np.diff(timepts)))
+            if np.max(np.abs(np.linalg.eigvals(a))) * dt > STIFF_LIMIT:
+                reduced = {**params, **{n: 0.0 for n in structural}}
+                return self.ss_matrices(**reduced)
+        return a, b, c, d, states
 
     # ----------------------------------------------------- nonlinear model
     @functools.cached_property
@@ -486,7 +539,7 @@ class Model:
         u = np.array([numbers.get(n, 0.0) for n in self.inputs], dtype=float)
         u[self.inputs.index(input)] += amplitude
         params = list(values.values())
-        sol = solve_ivp(lambda _t, x: np.ravel(rhs(x, u, *params)), (timepts[0], timepts[-1]),
+        sol = solve_ivp(lambda _t, x: np.ravel(rhs(x, u, *params)), (0.0, timepts[-1]),
                         x0, method="DOP853", t_eval=timepts, rtol=1e-11, atol=1e-12)
         if not sol.success:
             raise RuntimeError(f"integration of {self.name} failed: {sol.message}")
@@ -527,3 +580,31 @@ class Model:
         """
         rows = [rf"{latex(eq.lhs)} &= {latex(eq.rhs)}" for eq in self.equations]
         return r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}"
+
+
+def _exact_step(sys, timepts, amplitude):
+    """Step response of a SISO state space at arbitrary increasing times.
+
+    Between samples the input is constant, so each interval is propagated
+    exactly by the matrix exponential of the augmented system
+    ``[[A, B], [0, 0]] * dt`` (as python-control does on a uniform grid).
+    """
+    from scipy.linalg import expm
+
+    a, b, c, d = (np.asarray(m, dtype=float) for m in (sys.A, sys.B, sys.C, sys.D))
+    n = a.shape[0]
+    x = np.zeros((n, len(timepts)))
+    if timepts[0] != 0 and n:
+        timepts = np.concatenate([[0.0], timepts])
+        x, trimmed = np.zeros((n, len(timepts))), True
+    else:
+        trimmed = False
+    augmented = np.zeros((n + 1, n + 1))
+    augmented[:n, :n], augmented[:n, n:] = a, b
+    for k, dt in enumerate(np.diff(timepts)):
+        phi = expm(augmented * dt)
+        x[:, k + 1] = phi[:n, :n] @ x[:, k] + phi[:n, n] * amplitude
+    if trimmed:
+        x = x[:, 1:]
+    y = (c @ x + d * amplitude).ravel() if n else np.full(x.shape[1], float(d[0, 0]) * amplitude)
+    return x, y

@@ -1,0 +1,292 @@
+"""Derived models against independent simulations and analytic solutions.
+
+The ODEs below are written by hand from the physics, separately from the
+models' sympy equations, and integrated with scipy's ``solve_ivp`` (Radau
+for the stiff ones, tight tolerances).  Every (output, input) pair of every
+model is compared through two routes: the derived state space
+(``model.step``) and the derived transfer function (``model.tf``).
+"""
+
+import math
+
+import control
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import ee3002
+
+
+# Each entry: (state derivative f(x, u, p), outputs g(x, u, p) -> {name: value}, n states).
+def cruise(p):
+    return (lambda x, u: [x[1], (u["u"] - p["b"] * x[1]) / p["m"]],
+            lambda x, u: {"x": x[0], "v": x[1]}, 2)
+
+
+def quarter_car(p):
+    def f(x, u):
+        xw, vw, yb, vb = x
+        fs = p["ks"] * (yb - xw) + p["b"] * (vb - vw)
+        return [vw, (fs - p["kw"] * (xw - u["r"])) / p["m1"], vb, -fs / p["m2"]]
+    return f, (lambda x, u: {"x": x[0], "y": x[2]}), 4
+
+
+def pendulum_linear(p):
+    return (lambda x, u: [x[1], u["Tc"] / (p["m"] * p["l"] ** 2) - p["g"] / p["l"] * x[0]],
+            lambda x, u: {"theta": x[0]}, 2)
+
+
+def satellite(p):
+    return (lambda x, u: [x[1], (u["Fc"] * p["d"] + u["Md"]) / p["I"]],
+            lambda x, u: {"theta": x[0]}, 2)
+
+
+def disk_drive(p):
+    def f(x, u):
+        t1, w1, t2, w2 = x
+        coupling = p["k"] * (t1 - t2) + p["b"] * (w1 - w2)
+        return [w1, (u["Mc"] + u["Md"] - coupling) / p["I1"], w2, coupling / p["I2"]]
+    return f, (lambda x, u: {"theta1": x[0], "theta2": x[2]}), 4
+
+
+def bridged_tee(p):
+    # States: capacitor voltages vC1 = v2 and vC2 = v3 - v1 (continuous at the step).
+    def f(x, u):
+        v2, vc2 = x
+        v3 = vc2 + u["vi"]
+        i_r2 = (v2 - v3) / p["R2"]
+        return [((u["vi"] - v2) / p["R1"] - i_r2) / p["C1"], i_r2 / p["C2"]]
+    return f, (lambda x, u: {"v2": x[0], "v3": x[1] + u["vi"]}), 2
+
+
+def opamp_summer(p):
+    return (lambda x, u: [],
+            lambda x, u: {"vo": -p["Rf"] * (u["v1"] / p["R1"] + u["v2"] / p["R2"])}, 0)
+
+
+def opamp_integrator(p):
+    return (lambda x, u: [-u["vin"] / (p["Rin"] * p["C"])], lambda x, u: {"vo": x[0]}, 1)
+
+
+def dc_motor(p):
+    def f(x, u):
+        theta, omega, ia = x
+        return [omega, (p["Kt"] * ia - p["b"] * omega) / p["Jm"],
+                (u["va"] - p["Ra"] * ia - p["Ke"] * omega) / p["La"]]
+    return f, (lambda x, u: {"theta": x[0], "omega": x[1], "ia": x[2]}), 3
+
+
+def gear_motor(p):
+    # Motor and load coupled through an ideal gear: the load inertia and
+    # friction reflected to the motor shaft are JL/N^2 and bL/N^2.
+    j = p["Jm"] + p["JL"] / p["N"] ** 2
+    bb = p["b"] + p["bL"] / p["N"] ** 2
+
+    def f(x, u):
+        theta_m, omega_m, ia = x
+        return [omega_m, (p["Kt"] * ia - bb * omega_m) / j,
+                (u["va"] - p["Ra"] * ia - p["Ke"] * omega_m) / p["La"]]
+    return f, (lambda x, u: {"theta_motor": x[0], "theta_load": x[0] / p["N"],
+                             "omega_load": x[1] / p["N"], "ia": x[2]}), 3
+
+
+HAND = {"cruise_control": cruise, "quarter_car": quarter_car, "pendulum": pendulum_linear,
+        "satellite": satellite, "disk_drive": disk_drive, "bridged_tee": bridged_tee,
+        "opamp_summer": opamp_summer, "opamp_integrator": opamp_integrator,
+        "dc_motor": dc_motor, "gear_motor": gear_motor}
+
+
+def hand_step(name, output, input, amplitude, timepts, params):
+    f, g, n = HAND[name](params)
+    model = ee3002.model(name)
+    u = {i: (amplitude if i == input else 0.0) for i in model.inputs}
+    if n == 0:
+        return np.full_like(timepts, g([], u)[output])
+    sol = solve_ivp(lambda _t, x: f(x, u), (0, timepts[-1]), np.zeros(n), method="Radau",
+                    t_eval=timepts, rtol=1e-10, atol=1e-14)
+    assert sol.success
+    return np.array([g(x, u)[output] for x in sol.y.T])
+
+
+PAIRS = [(name, o, i) for name in ee3002.models()
+         for o in ee3002.model(name).outputs for i in ee3002.model(name).inputs]
+
+
+def scale(y):
+    return max(np.max(np.abs(y)), 1e-300)
+
+
+@pytest.mark.parametrize("name,output,input", PAIRS)
+def test_step_matches_independent_ode(name, output, input):
+    model = ee3002.model(name)
+    params = model.values()
+    amplitude = model.step_amplitude
+    t = model.default_timepts()
+    reference = hand_step(name, output, input, amplitude, t, params)
+    by_ss = model.step(output=output, input=input, amplitude=amplitude).outputs
+    np.testing.assert_allclose(by_ss, reference, rtol=1e-6, atol=1e-7 * scale(reference))
+    by_tf = amplitude * control.step_response(model.tf(output, input), timepts=t).outputs
+    np.testing.assert_allclose(by_tf, reference, rtol=1e-6, atol=1e-7 * scale(reference))
+
+
+@pytest.mark.parametrize("name", ee3002.models())
+def test_step_matches_ode_off_defaults(name):
+    """Same check at a point away from the defaults, inside the bounds."""
+    model = ee3002.model(name)
+    rng = np.random.default_rng(abs(hash(name)) % 2**32)
+    params = {n: float(np.exp(rng.uniform(np.log(max(p.bounds[0], p.bounds[1] * 1e-3)),
+                                          np.log(p.bounds[1]))))
+              for n, p in model.parameters.items() if n != "La"}
+    t = model.default_timepts()
+    values = model.values(**params)
+    for output in model.outputs:
+        reference = hand_step(name, output, model.inputs[0], 1.0, t, values)
+        got = model.step(output=output, **params).outputs
+        np.testing.assert_allclose(got, reference, rtol=1e-6, atol=1e-7 * scale(reference))
+
+
+def test_cruise_control_analytic_first_order():
+    car = ee3002.model("cruise_control")
+    m, b, u = 1200.0, 60.0, 500.0
+    resp = car.step(amplitude=u, m=m, b=b)
+    analytic = (u / b) * (1 - np.exp(-b * resp.time / m))
+    np.testing.assert_allclose(resp.outputs, analytic, rtol=1e-9, atol=1e-12)
+
+
+def test_linear_pendulum_analytic_lecture_exercise():
+    """theta'' = -9.81 theta + 1: theta = (1/9.81)(1 - cos(sqrt(9.81) t))."""
+    pend = ee3002.model("pendulum")
+    resp = pend.step(amplitude=1.0)
+    assert resp.time[-1] == 10.0
+    analytic = (1 / 9.81) * (1 - np.cos(np.sqrt(9.81) * resp.time))
+    np.testing.assert_allclose(resp.outputs, analytic, rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.parametrize("input", ["Md", "Fc"])
+def test_satellite_analytic_parabola(input):
+    sat = ee3002.model("satellite")
+    resp = sat.step(input=input, I=250.0, d=0.8)
+    gain = 0.8 if input == "Fc" else 1.0
+    np.testing.assert_allclose(resp.outputs, gain * resp.time**2 / (2 * 250.0),
+                               rtol=1e-9, atol=1e-12)
+
+
+def test_opamp_integrator_ramp():
+    integ = ee3002.model("opamp_integrator")
+    resp = integ.step(amplitude=0.5, Rin=47e3, C=2.2e-6)
+    np.testing.assert_allclose(resp.outputs, -0.5 * resp.time / (47e3 * 2.2e-6), rtol=1e-9)
+
+
+def test_timepts_are_returned_exactly():
+    t = np.array([0.0, 0.1, 0.25, 1.0, 3.0])
+    resp = ee3002.model("quarter_car").step(timepts=t)
+    np.testing.assert_array_equal(resp.time, t)
+
+
+def test_stiff_motor_step_is_exact():
+    """La = 3e-6 H beside a 60 rad/s mechanical pole: exact, not integrated."""
+    motor = ee3002.model("dc_motor")
+    t = np.linspace(0, 0.1, 1001)
+    params = dict(La=3e-6)
+    values = motor.values(**params)
+    for output in ("theta", "omega", "ia"):
+        reference = hand_step("dc_motor", output, "va", 1.0, t, values)
+        got = motor.step(timepts=t, output=output, **params).outputs
+        np.testing.assert_allclose(got, reference, rtol=1e-6, atol=1e-8 * scale(reference))
+    # And it is indistinguishable from the La = 0 model in speed (the
+    # electrical pole is 1e6 times faster) but not identical.
+    omega = motor.step(timepts=t, output="omega", **params).outputs
+    short = motor.step(timepts=t, output="omega", La=0).outputs
+    assert 0 < np.max(np.abs(omega - short)) < 1e-3 * np.max(np.abs(short))
+
+
+def test_dc_motor_steady_speed_final_value_theorem():
+    motor = ee3002.model("dc_motor")
+    p = motor.values()
+    omega = motor.step(output="omega", t_final=1.0).outputs
+    expected = p["Kt"] / (p["b"] * p["Ra"] + p["Kt"] * p["Ke"])
+    assert omega[-1] == pytest.approx(expected, rel=1e-9)
+
+
+# ------------------------------------------------------------ nonlinear pendulum
+def nonlinear_reference(amplitude, t, m=1.0, l=1.0, g=9.81):
+    def f(_t, x):
+        return [x[1], amplitude / (m * l**2) - g / l * math.sin(x[0])]
+    sol = solve_ivp(f, (0, t[-1]), [0.0, 0.0], method="Radau", t_eval=t, rtol=1e-12,
+                    atol=1e-14)
+    return sol.y[0]
+
+
+@pytest.mark.parametrize("amplitude", [1.0, 8.0, 15.0])
+def test_nonlinear_pendulum_accurate_to_1e_6(amplitude):
+    pend = ee3002.model("pendulum")
+    resp = pend.step(amplitude=amplitude, linear=False)
+    reference = nonlinear_reference(amplitude, resp.time)
+    assert np.max(np.abs(resp.outputs - reference)) < 1e-6
+
+
+@pytest.mark.parametrize("amplitude", [1.0, 15.0])
+def test_nonlinear_pendulum_conserves_energy(amplitude):
+    """(1/2) m l^2 w^2 - Tc theta + m g l (1 - cos theta) = 0 along the motion."""
+    pend = ee3002.model("pendulum")
+    m, l, g = 2.0, 0.5, 9.81
+    resp = pend.step(amplitude=amplitude, linear=False, m=m, l=l)
+    theta, omega = resp.states
+    energy = 0.5 * m * l**2 * omega**2 - amplitude * theta + m * g * l * (1 - np.cos(theta))
+    work = amplitude * np.max(np.abs(theta))
+    assert np.max(np.abs(energy)) < 1e-8 * max(work, 1.0)
+
+
+def test_nonlinear_approaches_linear_for_small_steps():
+    pend = ee3002.model("pendulum")
+    errors = []
+    for amplitude in (1e-1, 1e-2, 1e-3):
+        lin = pend.step(amplitude=amplitude).outputs
+        non = pend.step(amplitude=amplitude, linear=False).outputs
+        errors.append(np.max(np.abs(non - lin)) / np.max(np.abs(lin)))
+    # The relative error of the linearisation shrinks with the step, roughly
+    # as amplitude^2 (the next term of sin is theta^3 / 6).
+    assert errors[0] < 0.01
+    assert errors[1] < errors[0] / 50 and errors[2] < errors[1] / 50
+
+
+def test_nonlinear_differs_visibly_for_a_large_step():
+    pend = ee3002.model("pendulum")
+    lin = pend.step(amplitude=15.0).outputs
+    non = pend.step(amplitude=15.0, linear=False).outputs
+    # 15 N·m exceeds m g l = 9.81 N·m: the pendulum goes over the top.
+    assert np.max(non) > 2 * math.pi
+    assert np.max(np.abs(non - lin)) > 1.0
+
+
+def test_inverted_pendulum_is_unstable():
+    pend = ee3002.model("pendulum")
+    up = pend.linearize(theta=math.pi)
+    poles = np.sort(up.tf().poles().real)
+    np.testing.assert_allclose(poles, [-math.sqrt(9.81), math.sqrt(9.81)], rtol=1e-12)
+    down = pend.linearize()
+    np.testing.assert_allclose(np.sort(down.tf().poles().imag),
+                               [-math.sqrt(9.81), math.sqrt(9.81)], rtol=1e-12)
+
+
+def test_holding_torque_equilibrium():
+    pend = ee3002.model("pendulum")
+    tilted = pend.linearize(theta=math.pi / 6)
+    m, l, g = (pend.symbols[n] for n in "mlg")
+    import sympy as sp
+    assert sp.simplify(tilted.operating_point["Tc"] - m * g * l / 2) == 0
+    # Small oscillations about a tilted equilibrium: w^2 = (g/l) cos(theta0).
+    poles = tilted.tf().poles()
+    np.testing.assert_allclose(np.abs(poles.imag), math.sqrt(9.81 * math.cos(math.pi / 6)),
+                               rtol=1e-12)
+
+
+def test_timepts_need_not_start_at_zero_and_the_step_is_at_zero():
+    car = ee3002.model("quarter_car")
+    full = car.step(timepts=np.linspace(0, 3, 301))
+    late = car.step(timepts=np.linspace(1, 3, 201))
+    np.testing.assert_allclose(late.outputs, full.outputs[100:], rtol=1e-9, atol=1e-15)
+    pend = ee3002.model("pendulum")
+    late = pend.step(timepts=[2.0, 5.0], linear=False)
+    full = pend.step(timepts=np.linspace(0, 5, 6), linear=False)
+    np.testing.assert_allclose(late.outputs, full.outputs[[2, 5]], atol=1e-8)
