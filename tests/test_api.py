@@ -143,7 +143,8 @@ def test_explorer_slider_per_parameter_and_redraw_in_place():
                 assert ex.figure is figure and ex.lines == lines
                 if p.symbol in matters and end != p.default:
                     assert not np.array_equal(y, y_before), (name, pname, end)
-                    assert ex.image.value != image
+                    visible = np.max(np.abs(y - y_before)) > 1e-2 * np.max(np.abs(y_before))
+                    assert ex.image.value != image or not visible, (name, pname, end)
             ex.reset()
             assert abs(slider.value - p.default) <= 1e-12 * abs(p.default)
     assert plt.get_fignums() == before

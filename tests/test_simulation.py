@@ -1,8 +1,8 @@
 """Derived models against independent simulations and analytic solutions.
 
 The ODEs below are written by hand from the physics, separately from the
-models' sympy equations, and integrated with scipy's ``solve_ivp`` (Radau
-for the stiff ones, tight tolerances).  Every (output, input) pair of every
+models' sympy equations, and integrated with scipy's ``solve_ivp`` (LSODA,
+which switches to a stiff method where needed; tight tolerances).  Every (output, input) pair of every
 model is compared through two routes: the derived state space
 (``model.step``) and the derived transfer function (``model.tf``).
 """
@@ -102,7 +102,7 @@ def hand_step(name, output, input, amplitude, timepts, params):
     u = {i: (amplitude if i == input else 0.0) for i in model.inputs}
     if n == 0:
         return np.full_like(timepts, g([], u)[output])
-    sol = solve_ivp(lambda _t, x: f(x, u), (0, timepts[-1]), np.zeros(n), method="Radau",
+    sol = solve_ivp(lambda _t, x: f(x, u), (0, timepts[-1]), np.zeros(n), method="LSODA",
                     t_eval=timepts, rtol=1e-10, atol=1e-14)
     assert sol.success
     return np.array([g(x, u)[output] for x in sol.y.T])
@@ -210,9 +210,11 @@ def test_dc_motor_steady_speed_final_value_theorem():
 
 # ------------------------------------------------------------ nonlinear pendulum
 def nonlinear_reference(amplitude, t, m=1.0, l=1.0, g=9.81):
+    """Explicit Runge-Kutta (DOP853) at rtol 1e-13: another method than the
+    model's (LSODA), at a tolerance a hundred times tighter."""
     def f(_t, x):
         return [x[1], amplitude / (m * l**2) - g / l * math.sin(x[0])]
-    sol = solve_ivp(f, (0, t[-1]), [0.0, 0.0], method="Radau", t_eval=t, rtol=1e-12,
+    sol = solve_ivp(f, (0, t[-1]), [0.0, 0.0], method="DOP853", t_eval=t, rtol=1e-13,
                     atol=1e-14)
     return sol.y[0]
 
@@ -290,3 +292,39 @@ def test_timepts_need_not_start_at_zero_and_the_step_is_at_zero():
     late = pend.step(timepts=[2.0, 5.0], linear=False)
     full = pend.step(timepts=np.linspace(0, 5, 6), linear=False)
     np.testing.assert_allclose(late.outputs, full.outputs[[2, 5]], atol=1e-8)
+
+
+@pytest.mark.parametrize("name,output,input", PAIRS)
+def test_step_matches_python_control_forced_response(name, output, input):
+    """Our exact sampling equals python-control's matrix-exponential route."""
+    model = ee3002.model(name)
+    t = model.default_timepts()
+    sys = model.ss()
+    u = np.zeros((len(model.inputs), len(t)))
+    u[model.inputs.index(input)] = 2.5
+    reference = control.forced_response(sys, t, u).outputs
+    reference = np.atleast_2d(reference)[model.outputs.index(output)]
+    got = model.step(output=output, input=input, amplitude=2.5).outputs
+    np.testing.assert_allclose(got, reference, rtol=1e-9, atol=1e-12 * scale(reference))
+
+
+def test_expm_matches_a_40_digit_reference():
+    import mpmath
+    from scipy.linalg import expm as scipy_expm
+
+    from ee3002.expm import expm
+
+    mpmath.mp.dps = 40
+    rng = np.random.default_rng(7)
+    model = ee3002.model("disk_drive")
+    a, b, *_ = model.ss_matrices(I1=1.5557873905699793e-06, I2=4.3134716642223634e-07,
+                                 k=4765.859288466391, b=0.009909153975280619)
+    stiff = np.zeros((5, 5))
+    stiff[:4, :4], stiff[:4, 4] = a * 2e-6, b[:, 1] * 2e-6
+    cases = [stiff] + [rng.standard_normal((n, n)) * size / n
+                       for n in (1, 2, 3, 5, 7) for size in (1e-6, 1e-2, 1.0, 30.0, 1e3)]
+    for a in cases:
+        exact = np.array(mpmath.expm(mpmath.matrix(a.tolist())).tolist(), dtype=float)
+        tol = 1e-13 * np.max(np.abs(exact))
+        assert np.max(np.abs(expm(a) - exact)) <= max(tol, 4 * np.max(np.abs(scipy_expm(a) - exact)))
+        np.testing.assert_allclose(expm(a), exact, rtol=1e-11, atol=tol)

@@ -8,9 +8,10 @@
 
 from ee3002.catalog import model, models
 from ee3002.derive import s, t
+from ee3002.explorer import step_explorer
 from ee3002.system import Model
 from ee3002.parameter import Parameter, Signal
 from ee3002.printing import latex
 
-__all__ = ["Model", "Parameter", "Signal", "latex", "model", "models", "s", "t"]
+__all__ = ["Model", "Parameter", "Signal", "latex", "model", "models", "s", "step_explorer", "t"]
 __version__ = "0.1.0"

@@ -16,18 +16,32 @@ import math
 import numpy as np
 
 from ee3002.metrics import step_metrics
-from ee3002.printing import html_symbol
+from ee3002.printing import html_symbol, symbol_parts
 
-__all__ = ["Explorer", "step_explorer", "controls", "describe_metrics"]
+__all__ = ["Explorer", "step_explorer", "controls", "slider_positions", "describe_metrics"]
 
 #: Ratio ``high / low`` from which a slider is logarithmic.
 LOG_RATIO = 20.0
-#: Slider positions across a linear range.
-LINEAR_STEPS = 1000
+#: Ratio ``high / default`` from which a slider that starts at 0 is
+#: logarithmic above its first position (``"log0"``).
+LOG0_RATIO = 50.0
+#: Slider positions; position 0 is the lower bound, ``STEPS`` the upper.
+STEPS = 1000
+
+
+def _scale(low, high, default):
+    if low > 0 and high / low >= LOG_RATIO:
+        return "log", None
+    if low == 0 and default > 0 and high / default >= LOG0_RATIO:
+        return "log0", 10.0 ** (math.floor(math.log10(default)) - 1)
+    return "linear", None
 
 
 def controls(model, amplitude=None):
     """Descriptions of the explorer's sliders: parameters, then step size.
+
+    Both explorers (ipywidgets in JupyterLab, the in-page one of
+    :mod:`ee3002.web`) are built from this one description.
 
     Parameters
     ----------
@@ -40,25 +54,56 @@ def controls(model, amplitude=None):
     Returns
     -------
     list of dict
-        One per slider: ``name``, ``html`` (symbol as HTML), ``unit``,
-        ``description``, ``default``, ``min``, ``max`` and ``log`` (the
-        slider moves through ``log10`` of the value when
-        ``min > 0 and max / min >= 20``).  The last entry, named
-        ``"amplitude"``, is the step size.
+        One per slider: ``name``, ``symbol`` (``(base, subscript)``),
+        ``html`` (the symbol as HTML), ``unit``, ``description``,
+        ``default``, ``min``, ``max`` and ``scale``: ``"linear"``;
+        ``"log"`` (through ``log10`` of the value, when ``min > 0`` and
+        ``max / min >= 20``); or ``"log0"`` for a range from 0 whose
+        default is small (``La``: 2.75 µH in 0 to 1 H): position 0 is
+        exactly 0 and the others run logarithmically from ``min_positive``
+        (a decade below the default's) to ``max``.  The last entry, named
+        ``"amplitude"``, is the step size, over ``model.step_bounds``.
     """
     items = []
     for name, p in model.parameters.items():
         low, high = p.bounds
-        items.append(dict(name=name, html=html_symbol(p.symbol), unit=p.unit,
-                          description=p.description, default=p.default, min=low, max=high,
-                          log=bool(low > 0 and high / low >= LOG_RATIO)))
-    main_input = model.signals[model.inputs[0]]
+        scale, min_positive = _scale(low, high, p.default)
+        items.append(dict(name=name, symbol=symbol_parts(p.symbol), html=html_symbol(p.symbol),
+                          unit=p.unit, description=p.description, default=p.default,
+                          min=low, max=high, scale=scale, min_positive=min_positive))
+    main = model.signals[model.inputs[0]]
     low, high = model.step_bounds
     default = model.step_amplitude if amplitude is None else float(amplitude)
-    items.append(dict(name="amplitude", html=f"step in {html_symbol(main_input.symbol)}",
-                      unit=main_input.unit, description=f"size of the step in {main_input.name}",
-                      default=default, min=min(low, default), max=max(high, default), log=False))
+    items.append(dict(name="amplitude", symbol=symbol_parts(main.symbol),
+                      html=f"step in {html_symbol(main.symbol)}", unit=main.unit,
+                      description=f"size of the step in the {main.description}",
+                      default=default, min=min(low, default), max=max(high, default),
+                      scale="linear", min_positive=None))
     return items
+
+
+def slider_positions(control):
+    """The value at each of the ``STEPS + 1`` slider positions.
+
+    Parameters
+    ----------
+    control : dict
+        One entry of :func:`controls`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Increasing values from ``min`` to ``max``, in the control's unit.
+    """
+    low, high = control["min"], control["max"]
+    f = np.arange(STEPS + 1) / STEPS
+    if control["scale"] == "log":
+        return 10.0 ** (math.log10(low) + f * (math.log10(high) - math.log10(low)))
+    if control["scale"] == "log0":
+        tiny = math.log10(control["min_positive"])
+        g = (np.arange(1, STEPS + 1) - 1) / (STEPS - 1)
+        return np.concatenate([[0.0], 10.0 ** (tiny + g * (math.log10(high) - tiny))])
+    return low + f * (high - low)
 
 
 def describe_metrics(metrics, unit):
@@ -139,7 +184,8 @@ class Explorer:
         self.reset_button = widgets.Button(description="Reset", icon="undo",
                                            tooltip="restore the default values")
         self.reset_button.on_click(lambda _button: self.reset())
-        self.figure = Figure(figsize=(7.0, 3.6), dpi=96, layout="constrained")
+        self.figure = Figure(figsize=(7.0, 3.6), dpi=96)
+        self.figure.subplots_adjust(left=0.13, right=0.97, bottom=0.14, top=0.95)
         self.axes = self.figure.add_subplot()
         out = model.signals[self.output]
         self.axes.set_xlabel("time t [s]")
@@ -162,17 +208,20 @@ class Explorer:
     def _slider(widgets, control):
         label = f"{control['html']} [{control['unit']}]" if control["unit"] else control["html"]
         common = dict(description=label, description_allow_html=True, continuous_update=True,
-                      readout_format=".3g", style={"description_width": "9em"},
-                      layout=widgets.Layout(width="34em"), tooltip=control["description"])
-        if control["log"]:
+                      style={"description_width": "9em"}, layout=widgets.Layout(width="34em"),
+                      tooltip=control["description"])
+        low, high = control["min"], control["max"]
+        if control["scale"] == "log0":
+            grid = sorted(set(slider_positions(control).tolist()) | {control["default"]})
+            return widgets.SelectionSlider(options=[(f"{v:.3g}", v) for v in grid],
+                                           value=control["default"], **common)
+        if control["scale"] == "log":
             return widgets.FloatLogSlider(value=control["default"], base=10,
-                                          min=math.log10(control["min"]),
-                                          max=math.log10(control["max"]),
-                                          step=math.log10(control["max"] / control["min"]) / 1000,
-                                          **common)
-        step = (control["max"] - control["min"]) / LINEAR_STEPS
-        return widgets.FloatSlider(value=control["default"], min=control["min"],
-                                   max=control["max"], step=step, **common)
+                                          min=math.log10(low), max=math.log10(high),
+                                          step=math.log10(high / low) / STEPS,
+                                          readout_format=".3g", **common)
+        return widgets.FloatSlider(value=control["default"], min=low, max=high,
+                                   step=(high - low) / STEPS, readout_format=".3g", **common)
 
     def values(self):
         """Current parameter values from the sliders.

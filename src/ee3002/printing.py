@@ -12,7 +12,7 @@ from sympy.printing.latex import LatexPrinter
 
 from ee3002.derive import s, t
 
-__all__ = ["latex"]
+__all__ = ["latex", "symbol_parts", "html_symbol"]
 
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot"}
 
@@ -61,39 +61,55 @@ def latex(expr, **settings):
     return _LecturePrinter(settings).doprint(expr)
 
 
-_GREEK = {
-    "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε", "zeta": "ζ",
-    "eta": "η", "theta": "θ", "kappa": "κ", "lambda": "λ", "mu": "μ", "nu": "ν", "xi": "ξ",
-    "pi": "π", "rho": "ρ", "sigma": "σ", "tau": "τ", "phi": "φ", "chi": "χ", "psi": "ψ",
-    "omega": "ω", "Theta": "Θ", "Omega": "Ω", "Delta": "Δ", "Phi": "Φ",
-}
 
-
-def html_symbol(symbol):
-    """HTML for a symbol or signal name: ``m1`` -> ``<i>m</i><sub>1</sub>``.
+def symbol_parts(symbol):
+    """``(base, subscript)`` of a symbol, Greek names as letters.
 
     Parameters
     ----------
     symbol : sympy.Symbol, sympy.Function or str
-        A parameter symbol, a signal ``f(t)`` or a symbol name.  Names
-        follow sympy's convention: ``base_sub`` or trailing digits, Greek
-        letters spelled out.
+        A parameter symbol, a signal ``f(t)`` or a symbol name, following
+        sympy's naming convention (``base_sub`` or trailing digits).
+
+    Returns
+    -------
+    tuple of str
+
+    Examples
+    --------
+    >>> symbol_parts("k_s"), symbol_parts("theta_L"), symbol_parts("I1")
+    (('k', 's'), ('θ', 'L'), ('I', '1'))
+    """
+    from sympy.printing.conventions import split_super_sub
+    from sympy.printing.pretty.pretty_symbology import greek_unicode
+
+    if not isinstance(symbol, str):
+        symbol = symbol.func.__name__ if getattr(symbol, "args", None) else str(symbol)
+    base, sups, subs = split_super_sub(symbol)
+    greek = lambda text: greek_unicode.get(text, text)  # noqa: E731
+    return greek(base) + "".join(sups), "".join(greek(sub) for sub in subs)
+
+
+def html_symbol(symbol):
+    """HTML for a symbol: ``k_s`` -> ``k<sub>s</sub>``.
+
+    Parameters
+    ----------
+    symbol : sympy.Symbol, sympy.Function or str
+        As for :func:`symbol_parts`.
 
     Returns
     -------
     str
-        Italic base (upright for Greek) with a subscript.
+        Escaped base with the subscript in ``<sub>``.
 
     Examples
     --------
-    >>> html_symbol("k_s"), html_symbol("theta_L"), html_symbol("I1")
-    ('<i>k</i><sub>s</sub>', 'θ<sub>L</sub>', '<i>I</i><sub>1</sub>')
+    >>> html_symbol("k_s"), html_symbol("theta_L")
+    ('k<sub>s</sub>', 'θ<sub>L</sub>')
     """
-    if not isinstance(symbol, str):
-        symbol = symbol.func.__name__ if hasattr(symbol, "func") and symbol.args else str(symbol)
-    base, _, sub = symbol.partition("_")
-    if not sub:
-        digits = len(base) - len(base.rstrip("0123456789"))
-        base, sub = (base[:-digits], base[-digits:]) if digits and digits < len(base) else (base, "")
-    base = _GREEK.get(base, f"<i>{base}</i>")
-    return f"{base}<sub>{_GREEK.get(sub, sub)}</sub>" if sub else base
+    import html
+
+    base, sub = symbol_parts(symbol)
+    text = html.escape(base)
+    return f"{text}<sub>{html.escape(sub)}</sub>" if sub else text

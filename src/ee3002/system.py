@@ -17,7 +17,7 @@ import numpy as np
 import sympy as sp
 
 from ee3002 import derive
-from ee3002.parameter import Parameter, Signal
+from ee3002.expm import expm, step_samples
 from ee3002.printing import latex
 
 __all__ = ["Model"]
@@ -27,6 +27,9 @@ N_TIMEPTS = 1001
 #: Fastest pole times sample interval beyond which a structural parameter
 #: (e.g. ``La``) counts as zero in :meth:`Model.step`.
 STIFF_LIMIT = 1e8
+#: Tolerances of the nonlinear integration (LSODA, scipy's odeint).
+NONLINEAR_RTOL = 1e-11
+NONLINEAR_ATOL = 1e-14
 
 
 class Model:
@@ -425,8 +428,9 @@ class Model:
             Size of the step, in the input's unit.
         linear : bool, optional
             For a nonlinear model, ``False`` integrates the nonlinear
-            equations (DOP853, rtol 1e-11); ``True`` (default) uses the
-            linearisation.  Linear models always use the exact route.
+            equations (LSODA through ``scipy.integrate.odeint``, rtol
+            1e-11, atol 1e-14); ``True`` (default) uses the linearisation.
+            Linear models always use the exact route.
         **params : float
             Parameter values by name; defaults fill the rest.
 
@@ -434,8 +438,9 @@ class Model:
         -------
         control.TimeResponseData
             ``.time`` [s] and ``.outputs`` in the output's unit.  Linear
-            responses come from python-control's matrix-exponential
-            solution, exact at the samples even for stiff models; an
+            responses are sampled exactly through the matrix exponential
+            (:mod:`ee3002.expm`; equal to python-control's
+            ``forced_response``), exact at the samples even for stiff models; an
             inductance so small that its pole is over 1e8 times faster than
             the sampling is taken as zero (singular perturbation, below
             1e-10 relative change).
@@ -458,17 +463,10 @@ class Model:
             return self._nonlinear_step(timepts, output, input, amplitude, self.values(**params))
         a, b, c, d, states = self._stepping_matrices(timepts, params)
         i, o = self.inputs.index(input), self.outputs.index(output)
-        sub = control.ss(a, b[:, [i]], c[[o], :], d[[o]][:, [i]], inputs=[input],
-                         outputs=[output], states=list(states))
-        u = amplitude * np.ones_like(timepts)
-        uniform = np.allclose(np.diff(timepts), timepts[1] - timepts[0], rtol=1e-12, atol=0)
-        if uniform and timepts[0] == 0:
-            resp = control.forced_response(sub, timepts, u)
-            x, y = resp.states, resp.outputs
-        else:
-            x, y = _exact_step(sub, timepts, amplitude)
+        x = amplitude * _exact_states(a, b[:, i], timepts)
+        y = c[o] @ x + d[o, i] * amplitude
         return control.TimeResponseData(
-            timepts, y, x, u, issiso=True,
+            timepts, y, x, np.full_like(timepts, amplitude), issiso=True,
             output_labels=[output], input_labels=[input], state_labels=list(states),
             title=f"{self.title}: step of {amplitude:g} {self.signals[input].unit} in {input}",
             sysname=self.name, params=self.values(**params))
@@ -507,7 +505,8 @@ class Model:
         structural = self.structural_parameters(self._zeros(values))
         if structural and a.size:
             dt = float(np.min(np.diff(timepts)))
-            if np.max(np.abs(np.linalg.eigvals(a))) * dt > STIFF_LIMIT:
+            finite = np.all(np.isfinite(a)) and np.all(np.isfinite(b))
+            if not finite or np.max(np.abs(np.linalg.eigvals(a))) * dt > STIFF_LIMIT:
                 reduced = {**params, **{n: 0.0 for n in structural}}
                 return self.ss_matrices(**reduced)
         return a, b, c, d, states
@@ -522,13 +521,13 @@ class Model:
     @functools.cached_property
     def _nonlinear_functions(self):
         form = self.nonlinear_form
-        args = [sp.Matrix(form.states), sp.Matrix(form.inputs), *self._symbols]
-        return (sp.lambdify(args, form.rhs, "numpy"),
-                sp.lambdify(args, form.outputs, "numpy"))
+        args = [*form.states, *form.inputs, *self._symbols]
+        return (sp.lambdify(args, list(form.rhs), "math"),
+                sp.lambdify(args, list(form.outputs), "math"))
 
     def _nonlinear_step(self, timepts, output, input, amplitude, values):
         import control
-        from scipy.integrate import solve_ivp
+        from scipy.integrate import odeint
 
         form = self.nonlinear_form
         rhs, out = self._nonlinear_functions
@@ -536,18 +535,21 @@ class Model:
         numbers = {k: float(sp.sympify(v).subs(
             {p.symbol: values[n] for n, p in self.parameters.items()})) for k, v in base.items()}
         x0 = [numbers.get(self._names.get(sig, ""), 0.0) for sig in form.state_signals]
-        u = np.array([numbers.get(n, 0.0) for n in self.inputs], dtype=float)
+        u = [numbers.get(n, 0.0) for n in self.inputs]
         u[self.inputs.index(input)] += amplitude
-        params = list(values.values())
-        sol = solve_ivp(lambda _t, x: np.ravel(rhs(x, u, *params)), (0.0, timepts[-1]),
-                        x0, method="DOP853", t_eval=timepts, rtol=1e-11, atol=1e-12)
-        if not sol.success:
-            raise RuntimeError(f"integration of {self.name} failed: {sol.message}")
+        rest = (*u, *values.values())
+        times = np.concatenate([[0.0], timepts]) if timepts[0] > 0 else timepts
+        states, info = odeint(lambda x, _t: rhs(*x, *rest), x0, times, rtol=NONLINEAR_RTOL,
+                              atol=NONLINEAR_ATOL, mxstep=1_000_000, full_output=True)
+        if info["message"] != "Integration successful.":
+            raise RuntimeError(f"integration of {self.name} failed: {info['message']}")
+        states = states[len(times) - len(timepts):].T
         k = self.outputs.index(output)
-        y = np.array([np.ravel(out(x, u, *params))[k] for x in sol.y.T])
+        y = np.array([out(*x, *rest)[k] for x in states.T])
         return control.TimeResponseData(
-            sol.t, y, sol.y, np.full_like(sol.t, u[self.inputs.index(input)]), issiso=True,
-            output_labels=[output], input_labels=[input], state_labels=list(form.state_names),
+            timepts, y, states, np.full_like(timepts, u[self.inputs.index(input)]),
+            issiso=True, output_labels=[output], input_labels=[input],
+            state_labels=list(form.state_names),
             title=f"{self.title} (nonlinear): step of {amplitude:g} "
                   f"{self.signals[input].unit} in {input}",
             sysname=self.name, params=values)
@@ -582,29 +584,26 @@ class Model:
         return r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}"
 
 
-def _exact_step(sys, timepts, amplitude):
-    """Step response of a SISO state space at arbitrary increasing times.
+def _exact_states(a, b, timepts):
+    """States after a unit step at ``t = 0``, exactly, at the given times.
 
-    Between samples the input is constant, so each interval is propagated
-    exactly by the matrix exponential of the augmented system
-    ``[[A, B], [0, 0]] * dt`` (as python-control does on a uniform grid).
+    On a uniform grid from 0 the samples come from
+    :func:`ee3002.expm.step_samples`; otherwise each interval is propagated
+    by the exponential of the augmented system ``[[A, B], [0, 0]] dt``.
+    Both are exact for a step (the input is constant between samples), as
+    python-control's ``forced_response`` is.
     """
-    from scipy.linalg import expm
-
-    a, b, c, d = (np.asarray(m, dtype=float) for m in (sys.A, sys.B, sys.C, sys.D))
     n = a.shape[0]
-    x = np.zeros((n, len(timepts)))
-    if timepts[0] != 0 and n:
-        timepts = np.concatenate([[0.0], timepts])
-        x, trimmed = np.zeros((n, len(timepts))), True
-    else:
-        trimmed = False
+    if n == 0:
+        return np.zeros((0, len(timepts)))
+    dt = timepts[1] - timepts[0]
+    if timepts[0] == 0 and np.allclose(np.diff(timepts), dt, rtol=1e-12, atol=0):
+        return step_samples(a, b, dt, len(timepts))
+    times = np.concatenate([[0.0], timepts]) if timepts[0] > 0 else timepts
+    x = np.zeros((n, len(times)))
     augmented = np.zeros((n + 1, n + 1))
-    augmented[:n, :n], augmented[:n, n:] = a, b
-    for k, dt in enumerate(np.diff(timepts)):
-        phi = expm(augmented * dt)
-        x[:, k + 1] = phi[:n, :n] @ x[:, k] + phi[:n, n] * amplitude
-    if trimmed:
-        x = x[:, 1:]
-    y = (c @ x + d * amplitude).ravel() if n else np.full(x.shape[1], float(d[0, 0]) * amplitude)
-    return x, y
+    augmented[:n, :n], augmented[:n, n] = a, b
+    for k, h in enumerate(np.diff(times)):
+        phi = expm(augmented * h)
+        x[:, k + 1] = phi[:n, :n] @ x[:, k] + phi[:n, n]
+    return x[:, len(times) - len(timepts):]

@@ -26,7 +26,9 @@ Defaults: the small motor of the Control Tutorials for MATLAB and Simulink
 (University of Michigan), "DC Motor Position: System Modeling":
 Jm = 3.2284e-6 kg·m^2, b = 3.5077e-6 N·m·s, Kt = Ke = 0.0274 N·m/A,
 Ra = 4 Ω, La = 2.75e-6 H: a 60 rad/s mechanical pole beside a
-1.45e6 rad/s electrical one, so La = 0 is an excellent approximation.
+1.45e6 rad/s electrical one, so La = 0 is an excellent approximation.  The
+slider ranges also reach the tutorials' "DC Motor Speed" motor (J = 0.01
+kg·m^2, b = 0.1 N·m·s, K = 0.01, R = 1 Ω, L = 0.5 H), where it is not.
 """
 
 import sympy as sp
@@ -44,13 +46,13 @@ def motor_parameters():
         ``Jm, b, Kt, Ke, Ra, La``.
     """
     return [
-        parameter("Jm", "J_m", 3.2284e-6, (1e-7, 1e-4), "kg·m²", "rotor inertia"),
-        parameter("b", "b", 3.5077e-6, (0, 1e-4), "N·m·s/rad", "rotor viscous friction",
+        parameter("Jm", "J_m", 3.2284e-6, (1e-7, 0.1), "kg·m²", "rotor inertia"),
+        parameter("b", "b", 3.5077e-6, (0, 1.0), "N·m·s/rad", "rotor viscous friction",
                   allow_zero=True),
-        parameter("Kt", "K_t", 0.0274, (1e-3, 0.2), "N·m/A", "torque constant"),
-        parameter("Ke", "K_e", 0.0274, (1e-3, 0.2), "V·s/rad", "back-emf constant"),
+        parameter("Kt", "K_t", 0.0274, (1e-3, 1.0), "N·m/A", "torque constant"),
+        parameter("Ke", "K_e", 0.0274, (1e-3, 1.0), "V·s/rad", "back-emf constant"),
         parameter("Ra", "R_a", 4.0, (0.1, 20), "Ω", "armature resistance"),
-        parameter("La", "L_a", 2.75e-6, (0, 0.1), "H", "armature inductance",
+        parameter("La", "L_a", 2.75e-6, (0, 1.0), "H", "armature inductance",
                   allow_zero=True),
     ]
 

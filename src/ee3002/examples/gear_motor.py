@@ -44,8 +44,8 @@ def build():
     """
     params = motor_parameters() + [
         parameter("N", "N", 10.0, (1, 100), "", "gear ratio theta_m/theta_L"),
-        parameter("JL", "J_L", 5e-4, (1e-6, 1e-2), "kg·m²", "load inertia"),
-        parameter("bL", "b_L", 1e-4, (0, 1e-2), "N·m·s/rad", "load viscous friction",
+        parameter("JL", "J_L", 5e-4, (1e-6, 1.0), "kg·m²", "load inertia"),
+        parameter("bL", "b_L", 1e-4, (0, 1.0), "N·m·s/rad", "load viscous friction",
                   allow_zero=True),
     ]
     p = {q.name: q.symbol for q in params}
