@@ -12,6 +12,9 @@ exclude_patterns:
   - benchmarks
   - tests
   - "**/.ipynb_checkpoints"
+  - .pytest_cache
+  - .hypothesis
+  - test-artifacts
 
 execute:
   # Notebooks are stored without outputs; the build runs them, caching the
@@ -52,6 +55,8 @@ launch_buttons:
 sphinx:
   extra_extensions:
     - sphinx_exercise
+  local_extensions:
+    ee3002_book: book/_ext
   config:
     html_static_path: ["book/_static"]
     # MathJax is served by the site itself (installed from npm by ./dev).

@@ -14,8 +14,8 @@ import math
 
 import numpy as np
 
-__all__ = ["pendulum_animation", "quarter_car_animation", "road_input", "STEP_HEIGHT",
-           "BUMP_HEIGHT", "BUMP_DURATION", "MAX_FRAMES"]
+__all__ = ["pendulum_animation", "quarter_car_animation", "road_input", "road_response",
+           "road_figure", "STEP_HEIGHT", "BUMP_HEIGHT", "BUMP_DURATION", "MAX_FRAMES"]
 
 #: Height of the road step [m] (the quarter car's default step).
 STEP_HEIGHT = 0.05
@@ -27,7 +27,7 @@ MAX_FRAMES = 60
 #: Resolution of the frames [dots per inch].
 DPI = 72
 #: Driving speed used only to draw the road profile moving under the car [m/s].
-ROAD_SPEED = 4.0
+ROAD_SPEED = 5.0
 
 
 def road_input(kind, time, height=None, duration=BUMP_DURATION, start=0.0):
@@ -85,6 +85,91 @@ def road_input(kind, time, height=None, duration=BUMP_DURATION, start=0.0):
     return np.where(inside, 0.5 * height * (1 - np.cos(2 * np.pi * tau / duration)), 0.0)
 
 
+def road_response(model, road="step", timepts=None, t_final=None, height=None,
+                  duration=BUMP_DURATION, start=0.0, **params):
+    """Body and wheel response of the quarter car to a road profile.
+
+    Parameters
+    ----------
+    model : ee3002.system.Model
+        The ``quarter_car`` model.
+    road : {"step", "bump"}, optional
+        Road profile, see :func:`road_input`.
+    timepts : array_like, optional
+        Evenly spaced times [s] from 0; default 1001 points up to
+        `t_final`.
+    t_final : float, optional
+        End time [s]; defaults to the model's (3 s).
+    height, duration, start : float, optional
+        As for :func:`road_input` [m, s, s].
+    **params : float
+        ``m1``, ``m2`` [kg], ``b`` [N·s/m], ``ks``, ``kw`` [N/m].
+
+    Returns
+    -------
+    control.TimeResponseData
+        From :func:`control.forced_response` of ``model.ss(**params)``:
+        ``.outputs`` has rows ``y`` (body) and ``x`` (wheel) [m],
+        ``.inputs`` is r [m].
+
+    Raises
+    ------
+    ValueError
+        For another model, a bad road or parameter.
+    """
+    import control
+
+    if model.name != "quarter_car":
+        raise ValueError(f"expected the 'quarter_car' model, got {model.name!r}")
+    if timepts is None:
+        timepts = model.default_timepts(t_final)
+    timepts = np.asarray(timepts, dtype=float)
+    r = road_input(road, timepts, height=height, duration=duration, start=start)
+    return control.forced_response(model.ss(**params), timepts, r)
+
+
+def road_figure(model, roads=("step", "bump"), t_final=None, **params):
+    """Road, wheel and body against time, one panel per road profile.
+
+    Parameters
+    ----------
+    model : ee3002.system.Model
+        The ``quarter_car`` model.
+    roads : sequence of {"step", "bump"}, optional
+        One panel each, side by side.
+    t_final : float, optional
+        End time [s]; defaults to the model's (3 s).
+    **params : float
+        Parameter values by name; defaults fill the rest.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Not registered with pyplot; displacements in cm.
+    """
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(3.4 * len(roads) + 0.6, 3.4), dpi=96, layout="constrained")
+    axes = np.atleast_1d(fig.subplots(1, len(roads), sharey=True))
+    for ax, road in zip(axes, roads):
+        resp = road_response(model, road, t_final=t_final, **params)
+        labels = list(resp.output_labels)
+        ax.plot(resp.time, 100 * np.ravel(resp.inputs), color="0.45", lw=1.2, ls="--",
+                label="road r")
+        ax.plot(resp.time, 100 * resp.outputs[labels.index("x")], color="C1", lw=1.4,
+                label="wheel x")
+        ax.plot(resp.time, 100 * resp.outputs[labels.index("y")], color="C0", lw=2.0,
+                label="body y")
+        ax.set_title(f"road {road}")
+        ax.set_xlabel("time t [s]")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_ylabel("displacement [cm]")
+    axes[-1].legend(loc="best")
+    fig.suptitle(f"{model.title}: body and wheel over a road "
+                 + " and a ".join(roads))
+    return fig
+
+
 def _check_frames(frames):
     if not isinstance(frames, (int, np.integer)) or not 2 <= frames <= MAX_FRAMES:
         raise ValueError(f"frames = {frames!r} must be an integer from 2 to {MAX_FRAMES}")
@@ -93,11 +178,12 @@ def _check_frames(frames):
 
 #: Plain-text stand-ins for the player's Font Awesome icons, whose
 #: stylesheet matplotlib loads from a CDN (removed: pages work offline).
-_ICONS = {"fa fa-minus": "\u2212", "fa fa-fast-backward": "\u23ee",
-          "fa fa-step-backward": "\u23f4\u2759", "fa fa-play fa-flip-horizontal": "\u25c0",
-          "fa fa-pause": "\u23f8", "fa fa-play": "\u25b6",
-          "fa fa-step-forward": "\u2759\u23f5", "fa fa-fast-forward": "\u23ed",
-          "fa fa-plus": "+"}
+#: Only the triangles of Unicode's Geometric Shapes block, which every
+#: common font has; the buttons keep their titles and ARIA labels.
+_ICONS = {"fa fa-minus": "\u2212", "fa fa-fast-backward": "|\u25c0\u25c0",
+          "fa fa-step-backward": "|\u25c0", "fa fa-play fa-flip-horizontal": "\u25c0",
+          "fa fa-pause": "||", "fa fa-play": "\u25b6", "fa fa-step-forward": "\u25b6|",
+          "fa fa-fast-forward": "\u25b6\u25b6|", "fa fa-plus": "+"}
 #: Colours per frame after quantisation (line drawings need few).
 PALETTE = 64
 
@@ -112,8 +198,8 @@ def _small_png(match):
     data = "".join(match.group(1).replace("\\", "").split())
     image = Image.open(io.BytesIO(base64.b64decode(data))).convert("RGB")
     buffer = io.BytesIO()
-    image.quantize(colors=PALETTE, method=Image.Quantize.FASTOCTREE).save(
-        buffer, format="png", optimize=True)
+    image.quantize(colors=PALETTE, method=Image.Quantize.FASTOCTREE).save(buffer,
+                                                                          format="png")
     return "data:image/png;base64," + base64.b64encode(buffer.getvalue()).decode("ascii")
 
 
@@ -182,7 +268,9 @@ def pendulum_animation(model, amplitude=1.0, linear=False, frames=MAX_FRAMES, t_
         raise ValueError(f"expected the 'pendulum' model, got {model.name!r}")
     frames = _check_frames(frames)
     values = model.values(**params)
-    timepts = np.linspace(0.0, model.t_final if t_final is None else float(t_final), frames)
+    t_final = float(model.default_timepts(t_final)[-1])
+    fine = 10           # simulated points per frame, for the trace behind the mass
+    timepts = np.linspace(0.0, t_final, (frames - 1) * fine + 1)
     resp = model.step(timepts=timepts, amplitude=amplitude, linear=linear, **params)
     theta = np.asarray(resp.outputs, dtype=float)
     length = values["l"]
@@ -201,16 +289,17 @@ def pendulum_animation(model, amplitude=1.0, linear=False, frames=MAX_FRAMES, t_
     kind = "linearised" if linear else "nonlinear"
 
     def update(k):
-        x, y = length * np.sin(theta[k]), -length * np.cos(theta[k])
+        i = k * fine
+        x, y = length * np.sin(theta[i]), -length * np.cos(theta[i])
         rod.set_data([0, x], [0, y])
         bob.set_data([x], [y])
-        recent = theta[max(0, k - 6):k + 1]
+        recent = theta[max(0, i - 2 * fine):i + 1]
         path.set_data(length * np.sin(recent), -length * np.cos(recent))
         title.set_text(f"{kind}, Tc = {amplitude:g} N·m\n"
-                       f"t = {timepts[k]:4.1f} s,  θ = {theta[k]:6.2f} rad")
+                       f"t = {timepts[i]:4.1f} s,  θ = {theta[i]:6.2f} rad")
         return rod, bob, path, title
 
-    interval = 1000.0 * (timepts[-1] - timepts[0]) / (frames - 1)
+    interval = 1000.0 * t_final / (frames - 1)
     return _to_html(fig, update, frames, interval)
 
 
@@ -240,7 +329,7 @@ class _QuarterCarDrawing:
         self.damper = damper(ax, (0.15, self.WHEEL + 0.2), (0.15, self.BODY), width=0.07)
         self.body = mass(ax, -0.45, self.BODY, 0.9, 0.35, "body", fontsize=8)
         for level in (self.BODY, self.WHEEL):
-            ax.plot([0.6, 0.78], [level, level], color="0.5", lw=0.8, ls="--")
+            ax.plot([0.55, 0.75], [level, level], color="0.35", lw=1.0, ls="--")
 
     def update(self, r, x, y, profile):
         from ee3002.drawings.mechanical import damper_points, spring_points
@@ -286,51 +375,40 @@ def quarter_car_animation(model, road="step", frames=MAX_FRAMES, t_final=None, *
     -------
     IPython.display.HTML
         A JavaScript player with the frames embedded; played at real
-        speed.  Beside the car, a plot of r, x and y with a moving cursor.
+        speed, with r, x and y printed above the car.
 
     Raises
     ------
     ValueError
         For another model, a bad road kind, parameter or frame count.
     """
-    import control
     from matplotlib.figure import Figure
 
     if model.name != "quarter_car":
         raise ValueError(f"expected the 'quarter_car' model, got {model.name!r}")
     frames = _check_frames(frames)
-    t_final = model.t_final if t_final is None else float(t_final)
+    t_final = float(model.default_timepts(t_final)[-1])
     start = 0.25
     fine = 10
     timepts = np.linspace(0.0, t_final, (frames - 1) * fine + 1)
-    r = road_input(road, timepts, start=start)
-    sys = model.ss(**params)
-    resp = control.forced_response(sys, timepts, r)
-    outputs = {name: np.asarray(resp.outputs[k]) for k, name in enumerate(sys.output_labels)}
+    resp = road_response(model, road, timepts=timepts, start=start, **params)
+    r = np.ravel(resp.inputs)
+    outputs = {name: np.asarray(resp.outputs[k]) for k, name in enumerate(resp.output_labels)}
     y, x = outputs["y"], outputs["x"]
     spans = np.linspace(-0.8, 0.8, 161)
 
-    fig = Figure(figsize=(5.4, 3.0), dpi=DPI)
-    car_ax = fig.add_axes((0.0, 0.02, 0.42, 0.84))
-    plot_ax = fig.add_axes((0.54, 0.17, 0.43, 0.68))
-    plot_ax.plot(timepts, 100 * r, color="0.4", lw=1, label="road r")
-    plot_ax.plot(timepts, 100 * x, color="C1", lw=1.2, label="wheel x")
-    plot_ax.plot(timepts, 100 * y, color="C0", lw=1.6, label="body y")
-    plot_ax.set_xlabel("t [s]", fontsize=8)
-    plot_ax.set_ylabel("displacement [cm]", fontsize=8)
-    plot_ax.tick_params(labelsize=7)
-    plot_ax.grid(True, alpha=0.3)
-    plot_ax.legend(fontsize=7, loc="upper right")
-    cursor = plot_ax.axvline(0.0, color="black", lw=0.8)
-    title = fig.suptitle("", fontsize=10)
+    fig = Figure(figsize=(3.4, 3.4), dpi=DPI)
+    car_ax = fig.add_axes((0.0, 0.0, 1.0, 0.82))
+    title = fig.suptitle("", fontsize=9, linespacing=1.4)
     drawing = _QuarterCarDrawing(car_ax, spans)
 
     def update(k):
         i = k * fine
         profile = road_input(road, timepts[i] + spans / ROAD_SPEED, start=start)
         drawing.update(r[i], x[i], y[i], profile)
-        cursor.set_xdata([timepts[i], timepts[i]])
-        title.set_text(f"road {road}: t = {timepts[i]:4.2f} s")
+        title.set_text(f"road {road}, t = {timepts[i]:4.2f} s\n"
+                       f"r = {100 * r[i]:5.1f} cm, x = {100 * x[i]:5.1f} cm, "
+                       f"y = {100 * y[i]:5.1f} cm")
         return ()
 
     interval = 1000.0 * t_final / (frames - 1)

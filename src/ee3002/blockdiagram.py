@@ -27,7 +27,7 @@ import math
 import numpy as np
 
 __all__ = ["pendulum_loop", "satellite_double_integrator", "simulate", "integrator", "gain",
-           "SOLVER"]
+           "response_figure", "SOLVER"]
 
 #: Integrator settings of :func:`simulate`: an 8th-order Runge-Kutta method
 #: with tolerances tight enough to agree with the exact linear solution to
@@ -243,4 +243,43 @@ def simulate(system, timepts=None, t_final=10.0, amplitude=1.0, input=None):
         if not math.isfinite(size):
             raise ValueError(f"step size in {name} = {size!r} must be finite")
         u[names.index(name)] = size
-    return control.input_output_response(system, timepts, u, **SOLVER)
+    return control.input_output_response(system, timepts, u,
+                                         squeeze=True if system.noutputs == 1 else None,
+                                         **SOLVER)
+
+
+def response_figure(responses, title=None, ylabel=None, styles=None):
+    """Several time responses on one set of axes.
+
+    Parameters
+    ----------
+    responses : dict
+        ``{label: response}``, each a :class:`control.TimeResponseData`
+        with one output, or a ``(time, values)`` pair.
+    title, ylabel : str, optional
+        Axes title and y label (with unit); the x axis is time [s].
+    styles : dict, optional
+        ``{label: matplotlib line keywords}``, e.g. ``{"block diagram":
+        {"ls": "--"}}``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Not registered with pyplot.
+    """
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.4, 3.4), dpi=96, layout="constrained")
+    ax = fig.add_subplot()
+    for label, resp in responses.items():
+        time, values = (resp.time, resp.outputs) if hasattr(resp, "time") else resp
+        ax.plot(np.asarray(time), np.ravel(values), label=label,
+                **(styles or {}).get(label, {}))
+    ax.set_xlabel("time t [s]")
+    if ylabel:
+        ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best")
+    return fig

@@ -104,7 +104,11 @@ def watched(browser):
         context.close()
 
 
-def screenshot(page, name):
-    """Keep a full-page screenshot under test-artifacts/ (git-ignored)."""
-    ARTIFACTS.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(ARTIFACTS / f"{name}.png"), full_page=True)
+@pytest.fixture
+def screenshot():
+    """``screenshot(page, name)`` keeps a full-page screenshot under
+    test-artifacts/screenshots (git-ignored)."""
+    def take(page, name):
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(ARTIFACTS / f"{name}.png"), full_page=True)
+    return take

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, screenshot
+ROOT = Path(__file__).resolve().parents[2]
 
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
@@ -40,7 +40,7 @@ def lab(tmp_path_factory):
          f"--ServerApp.root_dir={workdir}", "--LabApp.expose_app_in_browser=True",
          "--LabApp.news_url=None",
          "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
-         "--ServerApp.disable_check_xsrf=False"],
+         "--LabApp.extension_manager=readonly", "--allow-root"],
         stdout=log, stderr=subprocess.STDOUT, env=env)
     base = f"http://127.0.0.1:{port}"
     try:
@@ -82,14 +82,18 @@ ERRORS_JS = """() => {
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
-def test_notebook_runs_and_slider_redraws(lab, watched, path):
+def test_notebook_runs_and_slider_redraws(lab, watched, screenshot, path):
     base, token = lab
     view = watched(base)
     page = view.page
     page.set_default_timeout(120_000)
-    page.goto(f"{base}/lab/tree/{path.name}?token={token}")
-    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell.currentWidget "
-                           "&& window.jupyterapp.shell.currentWidget.sessionContext"
+    # A workspace of its own, reset, so that no earlier notebook is restored.
+    page.goto(f"{base}/lab/workspaces/{path.stem}/tree/{path.name}?token={token}&reset")
+    page.wait_for_function("(name) => window.jupyterapp && window.jupyterapp.shell.currentWidget"
+                           " && window.jupyterapp.shell.currentWidget.context"
+                           " && window.jupyterapp.shell.currentWidget.context.path === name",
+                           arg=path.name)
+    page.wait_for_function("() => window.jupyterapp.shell.currentWidget.sessionContext"
                            " && window.jupyterapp.shell.currentWidget.sessionContext.session"
                            " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel")
     page.wait_for_function("() => window.jupyterapp.shell.currentWidget.sessionContext"
@@ -117,4 +121,5 @@ def test_notebook_runs_and_slider_redraws(lab, watched, path):
                            arg=[image.element_handle(), before])
     assert image.get_attribute("src") != before
     screenshot(page, f"jupyterlab-{path.stem}")
+    page.evaluate("window.jupyterapp.shell.currentWidget.sessionContext.shutdown()")
     assert not view.foreign, f"JupyterLab asked other origins: {view.foreign[:5]}"

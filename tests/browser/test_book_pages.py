@@ -1,0 +1,116 @@
+"""The built course book in a real browser: offline, error-free, sliders live.
+
+Every page is opened with every request to another origin blocked and
+counted; the explorers on the notebook pages are driven with the keyboard
+and with input events.
+"""
+
+import json
+
+import pytest
+
+import ee3002
+from pathlib import Path
+
+SITE = Path(__file__).resolve().parents[2] / "_build" / "html"
+
+PAGES = sorted(str(p.relative_to(SITE)) for p in SITE.rglob("*.html")
+               if not any(part.startswith(("_", ".")) for part in p.relative_to(SITE).parts)
+               ) if SITE.exists() else []
+
+LOADED_JS = """async () => {
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) await MathJax.startup.promise;
+  const images = Array.from(document.images);
+  return {
+    math: document.querySelectorAll('.math, span.math, div.math').length,
+    typeset: document.querySelectorAll('mjx-container').length,
+    mathErrors: document.querySelectorAll('mjx-merror, .MathJax_Error').length,
+    images: images.length,
+    broken: images.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src.slice(0, 80)),
+    explorers: document.querySelectorAll('.ee3002-explorer').length,
+    unmounted: document.querySelectorAll('.ee3002-explorer:not(:has(input[type=range]))').length,
+  };
+}"""
+
+
+def open_page(watched, site, page):
+    view = watched(site)
+    response = view.page.goto(f"{site}/{page}", wait_until="networkidle")
+    assert response.ok, f"{page}: HTTP {response.status}"
+    return view
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_is_offline_error_free_typeset_and_complete(watched, site, screenshot, page):
+    view = open_page(watched, site, page)
+    state = view.page.evaluate(LOADED_JS)
+    screenshot(view.page, "book-" + page.replace("/", "-").removesuffix(".html"))
+    assert view.foreign == [], f"{page} asked other origins: {view.foreign[:5]}"
+    assert view.failed == [], f"{page}: failed requests {view.failed[:5]}"
+    assert view.console_errors == [], f"{page}: console errors {view.console_errors[:5]}"
+    assert state["broken"] == [], f"{page}: images not loaded {state['broken']}"
+    if state["math"]:
+        assert state["typeset"] >= state["math"], f"{page}: math not typeset {state}"
+    assert state["mathErrors"] == 0, f"{page}: MathJax errors"
+    assert state["unmounted"] == 0, f"{page}: an explorer did not mount"
+
+
+EXPLORER_PAGES = [p for p in PAGES if p.startswith("notebooks/")]
+
+STATE_JS = """(el) => ({
+  // the whole plot: curves, and the axes' ticks (autoscaling can keep a
+  // curve's pixels while its numbers change, as for t^2/(2I))
+  curves: el.querySelector('svg').innerHTML,
+  numbers: (el.querySelector('[aria-live]') || {}).textContent,
+  readouts: Array.from(el.querySelectorAll('output')).map(o => o.textContent),
+})"""
+
+
+def parameters_that_matter(spec):
+    """Slider names that change the plotted output (always the step size)."""
+    model = ee3002.model(spec["model"])
+    if not all(curve["linear"] for curve in spec["curves"]):
+        return set(model.parameters) | {"amplitude"}
+    g = model.transfer_function(spec["output"]["name"], spec["input"]["name"])
+    names = {n for n, p in model.parameters.items() if p.symbol in g.free_symbols}
+    return names | {"amplitude"}
+
+
+@pytest.mark.parametrize("page", EXPLORER_PAGES)
+def test_every_slider_moves_the_curve_and_reset_restores(watched, site, screenshot, page):
+    view = open_page(watched, site, page)
+    explorers = view.page.locator(".ee3002-explorer")
+    assert explorers.count() >= 1, f"{page} has no explorer"
+    for k in range(explorers.count()):
+        explorer = explorers.nth(k)
+        spec = json.loads(view.page.locator(
+            f"script[type='application/json']#{explorer.get_attribute('id')}-spec").text_content())
+        names = [s["name"] for s in spec["parameters"]] + ["amplitude"]
+        matters = parameters_that_matter(spec)
+        sliders = explorer.locator("input[type=range]")
+        assert sliders.count() == len(names)
+        initial = explorer.evaluate(STATE_JS)
+        for i, name in enumerate(names):
+            slider = sliders.nth(i)
+            before = explorer.evaluate(STATE_JS)
+            at_end = slider.input_value() == "1000"
+            # Keyboard: focus the native range input and press End.
+            slider.focus()
+            view.page.keyboard.press("End")
+            after_key = explorer.evaluate(STATE_JS)
+            assert slider.input_value() == "1000", f"{page} {name}: End did nothing"
+            assert after_key["readouts"][i] != before["readouts"][i] or at_end
+            # Input event: set the lowest position programmatically.
+            slider.evaluate("(el) => { el.value = '0'; "
+                            "el.dispatchEvent(new Event('input', {bubbles: true})); }")
+            after_input = explorer.evaluate(STATE_JS)
+            if name in matters:
+                changed = [(a["curves"], a["numbers"]) != (b["curves"], b["numbers"])
+                           for a, b in ((after_key, before), (after_input, after_key))]
+                assert changed[0] or at_end, f"{page} {name}: End did not redraw"
+                assert changed[1], f"{page} {name}: input event did not redraw"
+        explorer.get_by_role("button", name="Reset").click()
+        restored = explorer.evaluate(STATE_JS)
+        assert restored == initial, f"{page}: Reset did not restore the defaults"
+    screenshot(view.page, "explorer-" + page.replace("/", "-").removesuffix(".html"))
+    assert view.foreign == [] and view.console_errors == []

@@ -1,0 +1,102 @@
+"""Mechanical sketches: a Figure each, labelled with the model's own symbols."""
+
+import copy
+import dataclasses
+import io
+import re
+
+import matplotlib
+import matplotlib.pyplot as plt
+import pytest
+import sympy as sp
+from matplotlib.figure import Figure
+
+import ee3002
+from ee3002 import drawings
+from ee3002.drawings import mechanical
+
+#: Parameters and signals each sketch must show, by name.
+EXPECTED = {
+    "cruise_control": ["m", "b", "u", "v", "x"],
+    "quarter_car": ["m1", "m2", "b", "ks", "kw", "r", "x", "y"],
+    "pendulum": ["m", "l", "g", "Tc", "theta"],
+    "satellite": ["I", "d", "Fc", "Md", "theta"],
+    "disk_drive": ["I1", "I2", "k", "b", "Mc", "Md", "theta1", "theta2"],
+    "gear_motor": ["Jm", "b", "N", "JL", "bL", "theta_motor", "theta_load", "va"],
+}
+
+
+def math_segments(fig):
+    """Every ``$...$`` piece of text in the figure."""
+    texts = [t.get_text() for t in fig.texts]
+    for ax in fig.axes:
+        texts += [t.get_text() for t in ax.texts]
+    return [seg for text in texts for seg in re.findall(r"\$([^$]+)\$", text)]
+
+
+def has_symbol(segments, tex):
+    """`tex` appears in some math segment, not as part of a longer name."""
+    pattern = r"(?<![A-Za-z])" + re.escape(tex) + r"(?![A-Za-z_{])"
+    return any(re.search(pattern, seg) for seg in segments)
+
+
+@pytest.fixture(autouse=True)
+def no_pyplot_figures():
+    plt.close("all")
+    yield
+    assert plt.get_fignums() == [], "a sketch registered a figure with pyplot"
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_sketch_is_a_labelled_figure(name):
+    model = ee3002.model(name)
+    fig = getattr(mechanical, name)(model)
+    assert isinstance(fig, Figure)
+    assert fig.get_suptitle() == model.title
+    assert len(fig.get_label()) > 40          # alt-text description
+    segments = math_segments(fig)
+    for item in EXPECTED[name]:
+        symbol = (model.parameters.get(item) or model.signals[item]).symbol
+        tex = ee3002.latex(symbol)
+        assert has_symbol(segments, tex), f"{name}: no label {tex!r} in {segments}"
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    assert buffer.getvalue()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_sketch_dispatch(name):
+    fig = drawings.sketch(name)
+    assert isinstance(fig, Figure)
+    assert fig.get_suptitle() == ee3002.model(name).title
+
+
+def test_labels_follow_the_models_symbols():
+    """Rename the tire stiffness: the sketch follows, nothing is hard-coded."""
+    model = copy.copy(ee3002.model("quarter_car"))
+    renamed = dataclasses.replace(model.parameters["kw"], symbol=sp.Symbol("c_tire"))
+    model.parameters = {**model.parameters, "kw": renamed}
+    segments = math_segments(mechanical.quarter_car(model))
+    assert has_symbol(segments, r"c_{tire}")
+    assert not has_symbol(segments, r"k_{w}")
+
+
+def test_drawing_primitives_geometry():
+    """A spring's zigzag spans its end points; a dashpot is four polylines."""
+    import numpy as np
+
+    pts = mechanical.spring_points((0.0, 0.0), (0.0, 1.0), coils=4, width=0.1, lead=0.1)
+    np.testing.assert_allclose(pts[0], [0.0, 0.0])
+    np.testing.assert_allclose(pts[-1], [0.0, 1.0])
+    np.testing.assert_allclose(np.abs(pts[2:-2, 0]), 0.1)      # zigzag half-width
+    assert len(pts) == 2 * 4 + 4
+    lines = mechanical.damper_points((1.0, 0.0), (3.0, 0.0), width=0.2)
+    assert len(lines) == 4
+    np.testing.assert_allclose(lines[0][0], [1.0, 0.0])
+    np.testing.assert_allclose(lines[-1][-1], [3.0, 0.0])
+
+
+def test_backend_untouched():
+    backend = matplotlib.get_backend()
+    mechanical.pendulum(ee3002.model("pendulum"))
+    assert matplotlib.get_backend() == backend
