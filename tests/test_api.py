@@ -148,3 +148,15 @@ def test_explorer_slider_per_parameter_and_redraw_in_place():
             ex.reset()
             assert abs(slider.value - p.default) <= 1e-12 * abs(p.default)
     assert plt.get_fignums() == before
+
+
+def test_bode_phase_starts_on_the_low_frequency_branch():
+    from ee3002 import plots
+
+    cases = {("disk_drive", "theta2", "Mc"): (-180.0, -270.0),  # 1/s^2, then (b s + k)/s^4
+             ("opamp_integrator", "vo", "vin"): (90.0, 90.0),   # -1/(R C s) = +90 deg
+             ("cruise_control", "v", "u"): (0.0, -90.0)}
+    for (name, o, i), (low, high) in cases.items():
+        fig = plots.bode_figure(ee3002.model(name), pairs=[(o, i)])
+        phase = fig.axes[1].lines[0].get_ydata()
+        assert abs(phase[0] - low) < 1.0 and abs(phase[-1] - high) < 6.0, (name, phase[[0, -1]])

@@ -15,11 +15,9 @@ def test_non_physical_values_raise(name, param):
     model = ee3002.model(name)
     bad = [-1.0, -1e-12, math.nan, math.inf, -math.inf] + ([] if param.allow_zero else [0.0])
     for value in bad:
-        for call in (lambda: model.tf(**{param.name: value}),
-                     lambda: model.ss(**{param.name: value}),
-                     lambda: model.step(**{param.name: value})):
+        for method in (model.tf, model.ss, model.step):
             with pytest.raises(ValueError) as info:
-                call()
+                method(**{param.name: value})
             message = str(info.value)
             assert param.name in message and param.unit in message
             assert ">= 0" in message if param.allow_zero else "> 0" in message

@@ -176,7 +176,7 @@ class Explorer:
         self.output = model._check_signal(output, "output")
         self.input = model._check_signal(input, "input")
         self.curves = dict(curves or {"step response": {}})
-        for label, overrides in self.curves.items():
+        for overrides in self.curves.values():
             model.values(**{k: v for k, v in overrides.items() if k != "linear"})
         self.timepts = model.default_timepts(t_final)
         self.controls = controls(model, amplitude)

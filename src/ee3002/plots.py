@@ -95,6 +95,22 @@ def pole_zero_figure(model, output=None, input=None, **params):
     return fig
 
 
+def _phase(g, omega, response):
+    """Unwrapped phase [deg], on the branch set by the low-frequency form.
+
+    At low frequency ``G(jω) ~ K / (jω)^n`` with ``n`` the excess of poles
+    over zeros at the origin, so the phase starts at ``-90 n`` degrees, plus
+    180 when ``K < 0``; ``np.unwrap`` alone starts wherever ``np.angle``
+    happens to land (+180 for a double integrator instead of -180).
+    """
+    tiny = 1e-9 * max(1.0, float(omega[0]))
+    n = int(np.sum(np.abs(g.poles()) < tiny)) - int(np.sum(np.abs(g.zeros()) < tiny))
+    low = response[0] * (1j * omega[0]) ** n
+    start = -90.0 * n + (180.0 if low.real < 0 else 0.0)
+    phase = np.degrees(np.unwrap(np.angle(response)))
+    return phase + 360.0 * np.round((start - phase[0]) / 360.0)
+
+
 def bode_figure(model, pairs=None, omega=None, curves=None, **params):
     """Bode magnitude (and phase) of one or more transfer functions.
 
@@ -132,7 +148,7 @@ def bode_figure(model, pairs=None, omega=None, curves=None, **params):
         response = g(1j * omega)
         name = f"{label}{g.output_labels[0]}/{g.input_labels[0]}"
         mag_ax.loglog(omega, np.abs(response), label=name)
-        phase_ax.semilogx(omega, np.degrees(np.unwrap(np.angle(response))), label=name)
+        phase_ax.semilogx(omega, _phase(g, omega, response), label=name)
     mag_ax.set_ylabel("magnitude |G(jω)|")
     phase_ax.set_ylabel("phase [deg]")
     phase_ax.set_xlabel("frequency ω [rad/s]")

@@ -362,7 +362,10 @@ class Model:
         values = self.values(**params)
         zeros = self._zeros(values)
         n_out, n_in = len(self.outputs), len(self.inputs)
-        a, b, c, d = self._ss_function(zeros)(*values.values())
+        # numpy scalars: a vanishing La (1e-313 H) gives inf, not OverflowError,
+        # and step() then drops the mode (see _stepping_matrices).
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            a, b, c, d = self._ss_function(zeros)(*map(np.float64, values.values()))
         n = len(self._state_space_form(zeros).state_names)
         n_all = n_out + len(self.internal)
         a = np.asarray(a, dtype=float).reshape(n, n)
@@ -522,15 +525,17 @@ class Model:
     def _nonlinear_functions(self):
         form = self.nonlinear_form
         args = [*form.states, *form.inputs, *self._symbols]
+        jacobian = form.rhs.jacobian(sp.Matrix(form.states))
         return (sp.lambdify(args, list(form.rhs), "math"),
-                sp.lambdify(args, list(form.outputs), "math"))
+                sp.lambdify(args, list(form.outputs), "math"),
+                sp.lambdify(args, jacobian.tolist(), "math"))
 
     def _nonlinear_step(self, timepts, output, input, amplitude, values):
         import control
         from scipy.integrate import odeint
 
         form = self.nonlinear_form
-        rhs, out = self._nonlinear_functions
+        rhs, out, jacobian = self._nonlinear_functions
         base = self.linear.operating_point
         numbers = {k: float(sp.sympify(v).subs(
             {p.symbol: values[n] for n, p in self.parameters.items()})) for k, v in base.items()}
@@ -539,7 +544,10 @@ class Model:
         u[self.inputs.index(input)] += amplitude
         rest = (*u, *values.values())
         times = np.concatenate([[0.0], timepts]) if timepts[0] > 0 else timepts
-        states, info = odeint(lambda x, _t: rhs(*x, *rest), x0, times, rtol=NONLINEAR_RTOL,
+        # The symbolic Jacobian spares LSODA its difference quotients (which
+        # break down for subnormal states, e.g. a 1e-308 N·m step).
+        states, info = odeint(lambda x, _t: rhs(*x, *rest), x0, times,
+                              Dfun=lambda x, _t: jacobian(*x, *rest), rtol=NONLINEAR_RTOL,
                               atol=NONLINEAR_ATOL, mxstep=1_000_000, full_output=True)
         if info["message"] != "Integration successful.":
             raise RuntimeError(f"integration of {self.name} failed: {info['message']}")

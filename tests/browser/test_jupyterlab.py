@@ -1,6 +1,5 @@
 """JupyterLab: every notebook runs in a real kernel and its sliders redraw."""
 
-import json
 import os
 import secrets
 import shutil
