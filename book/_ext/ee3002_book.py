@@ -7,9 +7,23 @@
   need no kernel.
 - pydata-sphinx-theme logs an error when no colour mode is configured; the
   book follows the reader's system setting ("auto").
+- The theme loads Font Awesome twice: its stylesheet already carries Font
+  Awesome's CSS and ``@font-face`` rules (webfonts under
+  ``_static/vendor/fontawesome/webfonts``), and every page also loads
+  ``_static/scripts/fontawesome.js`` (1.4 MB, a third of a page's weight),
+  which only swaps the same icons for inline SVG.  The theme writes that
+  script tag from a template macro, not through ``script_files``, so it is
+  removed from the written pages when the build finishes; the icons are
+  drawn by the webfonts (about 0.2 MB, fetched only when an icon shows).
 """
 
 from __future__ import annotations
+
+import re
+from pathlib import Path
+
+_FONTAWESOME_JS = re.compile(
+    r'[ \t]*<script[^>]*\bsrc="[^"]*_static/scripts/fontawesome\.js[^"]*"[^>]*></script>\n?')
 
 
 def _is_thebe(asset):
@@ -28,6 +42,17 @@ def _page_context(app, pagename, templatename, context, doctree):
             context[key] = [asset for asset in context[key] if not _is_thebe(asset)]
 
 
+def _drop_fontawesome_js(app, exception):
+    if exception is not None or app.builder.format != "html":
+        return
+    for page in Path(app.outdir).rglob("*.html"):
+        text = page.read_text(encoding="utf-8")
+        lean = _FONTAWESOME_JS.sub("", text)
+        if lean != text:
+            page.write_text(lean, encoding="utf-8")
+
+
 def setup(app):
     app.connect("html-page-context", _page_context, priority=900)
+    app.connect("build-finished", _drop_fontawesome_js)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -16,6 +16,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
+from sympy.polys.matrices.exceptions import DMNonInvertibleMatrixError
 
 __all__ = [
     "t",
@@ -85,14 +87,17 @@ def laplace(expr, signals):
         The same expression in ``F(s)``.
     """
     if isinstance(expr, sp.Equality):
-        return sp.Eq(laplace(expr.lhs, signals), laplace(expr.rhs, signals))
+        # evaluate=False: an equation stays an equation (and sympy's attempt
+        # to decide lhs == rhs was most of the cost of a transform).
+        return sp.Eq(laplace(expr.lhs, signals), laplace(expr.rhs, signals), evaluate=False)
     rules = {}
     for f in signals:
         big = _transform(f)
         for n in _derivatives_of(expr, f):
             rules[sp.Derivative(f, (t, n))] = s**n * big
-    expr = expr.subs(rules)
-    return expr.subs({f: _transform(f) for f in signals})
+    # Exact node replacement: every derivative that occurs has its rule.
+    expr = expr.xreplace(rules)
+    return expr.xreplace({f: _transform(f) for f in signals})
 
 
 def laplace_equations(equations, signals):
@@ -145,13 +150,21 @@ def transfer_matrix(equations, unknowns, inputs):
     plain = dict(zip(big_y + big_u, ys + us))
     exprs = [(eq.lhs - eq.rhs).subs(plain) for eq in eqs]
     m, rhs = sp.linear_eq_to_matrix(exprs, ys)
-    if m.shape[0] != m.shape[1] or sp.expand(m.det()) == 0:
+    if m.shape[0] != m.shape[1]:
         raise ValueError("the equations do not determine every unknown signal")
-    solution = m.LUsolve(rhs)
+    # G = M^-1 dB/du, solved exactly in the field of rational functions of s
+    # and the parameters (sympy's polys), much faster than on expressions.
+    both = DomainMatrix.from_Matrix(m.row_join(rhs.jacobian(us) if us else sp.zeros(len(ys), 0)))
+    both = both.convert_to(both.domain.get_field())
+    n = m.shape[1]
+    try:
+        solution = both[:, :n].lu_solve(both[:, n:]).to_Matrix()
+    except DMNonInvertibleMatrixError:
+        raise ValueError("the equations do not determine every unknown signal") from None
     g = sp.zeros(len(ys), len(us))
-    for i, expr in enumerate(solution):
-        for j, u in enumerate(us):
-            g[i, j] = sp.factor(sp.cancel(sp.diff(expr, u)))
+    for i in range(len(ys)):
+        for j in range(len(us)):
+            g[i, j] = sp.factor(sp.cancel(solution[i, j]))
     return g
 
 

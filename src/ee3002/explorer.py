@@ -10,8 +10,10 @@ the browser.
 
 from __future__ import annotations
 
-import io
+import collections
 import math
+import struct
+import zlib
 
 import numpy as np
 
@@ -27,6 +29,8 @@ LOG_RATIO = 20.0
 LOG0_RATIO = 50.0
 #: Slider positions; position 0 is the lower bound, ``STEPS`` the upper.
 STEPS = 1000
+#: Rendered y axes kept per explorer, by y limits (about 1 MB each).
+AXIS_LAYERS = 8
 
 
 def _scale(low, high, default):
@@ -171,6 +175,7 @@ class Explorer:
                  amplitude=None):
         import ipywidgets as widgets
         from matplotlib.figure import Figure
+        from matplotlib.ticker import MaxNLocator
 
         self.model = model
         self.output = model._check_signal(output, "output")
@@ -185,16 +190,26 @@ class Explorer:
                                            tooltip="restore the default values")
         self.reset_button.on_click(lambda _button: self.reset())
         self.figure = Figure(figsize=(7.0, 3.6), dpi=96)
-        self.figure.subplots_adjust(left=0.13, right=0.97, bottom=0.14, top=0.95)
+        # Fixed layout; with several curves, room above the plot for the legend.
+        self.figure.subplots_adjust(left=0.13, right=0.97, bottom=0.14,
+                                    top=0.95 if len(self.curves) == 1 else 0.9)
         self.axes = self.figure.add_subplot()
         out = model.signals[self.output]
         self.axes.set_xlabel("time t [s]")
         self.axes.set_ylabel(f"{out.name} [{out.unit}]")
         self.axes.grid(True, alpha=0.3)
+        # About five intervals, as the in-page explorer: each tick label costs
+        # ~1 ms whenever the y range changes (see _render).
+        self.axes.yaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
         self.lines = [self.axes.plot(self.timepts, np.zeros_like(self.timepts), label=label)[0]
                       for label in self.curves]
         if len(self.lines) > 1:
-            self.axes.legend(loc="best")
+            # Above the plot, right-aligned, as in the in-page explorer: it
+            # never hides a curve and is drawn once, with the static layer.
+            self.axes.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), ncols=len(self.lines),
+                             frameon=False, borderaxespad=0.2)
+        self._canvas = self._static = self._static_key = None
+        self._axis_layers = collections.OrderedDict()
         self.image = widgets.Image(format="png", layout=widgets.Layout(max_width="100%"))
         self.numbers = widgets.HTML()
         for slider in self.sliders.values():
@@ -252,20 +267,75 @@ class Explorer:
 
     def update(self, change=None):
         """Recompute every curve and redraw the figure in place."""
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-
         unit = self.model.signals[self.output].unit
         lines = []
         for line, label, resp in zip(self.lines, self.curves, self.responses()):
             y = np.asarray(resp.outputs, dtype=float)
             line.set_ydata(y)
             lines.append(f"<li>{label}: {describe_metrics(step_metrics(resp.time, y), unit)}</li>")
-        self.axes.relim()
-        self.axes.autoscale_view()
-        buffer = io.BytesIO()
-        FigureCanvasAgg(self.figure).print_png(buffer)
-        self.image.value = buffer.getvalue()
+        self.axes.set_ylim(*self._round_limits())
+        self.image.value = self._render()
         self.numbers.value = f"<ul aria-live='polite'>{''.join(lines)}</ul>"
+
+    # ------------------------------------------------------------- drawing
+    # A full matplotlib draw of this figure is mostly the layout and
+    # rasterising of text (~1 ms a tick label), and PIL's PNG encoder spends
+    # longer on its adaptive row filters than on compressing.  So the figure
+    # is drawn in layers: everything but the y axis, curves and spines once
+    # (x axis, labels, legend); the y axis over it once per y range (rounded
+    # to ticks, the last AXIS_LAYERS kept); then, every update, the curves
+    # and spines on a copy of that layer.  The pixels are those of a full
+    # draw, in matplotlib's z-order.
+
+    def _round_limits(self):
+        """y limits on tick marks around every curve (as in the in-page
+        explorer), so that the axis stays put under small slider moves."""
+        finite = [y[np.isfinite(y)] for y in
+                  (np.asarray(line.get_ydata(), dtype=float) for line in self.lines)]
+        finite = [y for y in finite if y.size]
+        if not finite:
+            return -1.0, 1.0
+        locator = self.axes.yaxis.get_major_locator()
+        lo, hi = locator.nonsingular(min(float(y.min()) for y in finite),
+                                     max(float(y.max()) for y in finite))
+        ticks = locator.tick_values(lo, hi)
+        return float(ticks[0]), float(ticks[-1])
+
+    def _render(self):
+        """The figure as PNG bytes, redrawn through the cached layers."""
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        if self._canvas is None:
+            self._canvas = FigureCanvasAgg(self.figure)
+        canvas, axes = self._canvas, self.axes
+        static_key = (tuple(self.figure.bbox.size), axes.get_xlim())
+        if self._static_key != static_key:
+            layered = [axes.yaxis, *self.lines, *axes.spines.values()]
+            for artist in layered:
+                artist.set_visible(False)
+            try:
+                canvas.draw()
+            finally:
+                for artist in layered:
+                    artist.set_visible(True)
+            self._static = canvas.copy_from_bbox(self.figure.bbox)
+            self._static_key = static_key
+            self._axis_layers.clear()
+        axis_key = axes.get_ylim()
+        if axis_key in self._axis_layers:
+            self._axis_layers.move_to_end(axis_key)
+            canvas.restore_region(self._axis_layers[axis_key])
+        else:
+            canvas.restore_region(self._static)
+            axes.draw_artist(axes.yaxis)
+            self._axis_layers[axis_key] = canvas.copy_from_bbox(self.figure.bbox)
+            if len(self._axis_layers) > AXIS_LAYERS:
+                self._axis_layers.popitem(last=False)
+        for line in self.lines:
+            axes.draw_artist(line)
+        for spine in axes.spines.values():
+            axes.draw_artist(spine)
+        return _png(np.asarray(canvas.buffer_rgba()))
 
     def reset(self):
         """Restore every slider to its default; the plot follows."""
@@ -286,6 +356,24 @@ class Explorer:
         bundle = self.widget._repr_mimebundle_(**kwargs)
         bundle["text/html"] = explorer_html(self.spec())
         return bundle
+
+
+def _png(rgba, level=1):
+    """PNG bytes of an ``(h, w, 4)`` uint8 RGBA image: no row filters, zlib
+    level 1.  A plot is mostly flat colour, so this is about as small as
+    PIL's default PNG (~30 kB against ~25 kB) in a quarter of the time."""
+    height, width, _ = rgba.shape
+    rows = np.empty((height, 4 * width + 1), dtype=np.uint8)
+    rows[:, 0] = 0
+    rows[:, 1:] = rgba.reshape(height, 4 * width)
+
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data
+                + struct.pack(">I", zlib.crc32(kind + data)))
+
+    return (b"\x89PNG\r\n\x1a\n"
+            + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(rows.tobytes(), level)) + chunk(b"IEND", b""))
 
 
 def step_explorer(model, output=None, input=None, curves=None, t_final=None, amplitude=None):

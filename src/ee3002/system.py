@@ -154,16 +154,26 @@ class Model:
     @functools.cached_property
     def is_linear(self):
         """``True`` when every equation is linear in the signals."""
+        residuals = derive.residuals(self.equations)
         flat = {}
-        for k, expr in enumerate(sorted(
-                set().union(*(r.atoms(sp.Derivative) for r in derive.residuals(self.equations))),
-                key=lambda d: -d.derivative_count)):
+        for k, expr in enumerate(sorted(set().union(*(r.atoms(sp.Derivative) for r in residuals)),
+                                        key=lambda d: -d.derivative_count)):
             flat[expr] = sp.Symbol(f"_d{k}")
         for k, f in enumerate(self._all_signals):
             flat[f] = sp.Symbol(f"_f{k}")
-        exprs = [r.subs(list(flat.items())) for r in derive.residuals(self.equations)]
+        # Every signal and derivative becomes a plain symbol (exact node
+        # replacement); linear means every second derivative is zero.
+        exprs = [r.xreplace(flat) for r in residuals]
         zs = list(flat.values())
-        return all(sp.diff(e, a, b) == 0 for e in exprs for a in zs for b in zs)
+
+        def linear(expr):
+            for a in zs:
+                first = sp.diff(expr, a)
+                if first != 0 and any(sp.diff(first, b) != 0 for b in zs):
+                    return False
+            return True
+
+        return all(linear(e) for e in exprs)
 
     @functools.cached_property
     def linear(self):
@@ -546,14 +556,16 @@ class Model:
         times = np.concatenate([[0.0], timepts]) if timepts[0] > 0 else timepts
         # The symbolic Jacobian spares LSODA its difference quotients (which
         # break down for subnormal states, e.g. a 1e-308 N·m step).
-        states, info = odeint(lambda x, _t: rhs(*x, *rest), x0, times,
-                              Dfun=lambda x, _t: jacobian(*x, *rest), rtol=NONLINEAR_RTOL,
+        # x.tolist(): the functions see Python floats, not numpy scalars (the
+        # same numbers, a third less time per call; LSODA makes thousands).
+        states, info = odeint(lambda x, _t: rhs(*x.tolist(), *rest), x0, times,
+                              Dfun=lambda x, _t: jacobian(*x.tolist(), *rest), rtol=NONLINEAR_RTOL,
                               atol=NONLINEAR_ATOL, mxstep=1_000_000, full_output=True)
         if info["message"] != "Integration successful.":
             raise RuntimeError(f"integration of {self.name} failed: {info['message']}")
         states = states[len(times) - len(timepts):].T
         k = self.outputs.index(output)
-        y = np.array([out(*x, *rest)[k] for x in states.T])
+        y = np.array([out(*x, *rest)[k] for x in states.T.tolist()])
         return control.TimeResponseData(
             timepts, y, states, np.full_like(timepts, u[self.inputs.index(input)]),
             issiso=True, output_labels=[output], input_labels=[input],
