@@ -15,6 +15,10 @@
   script tag from a template macro, not through ``script_files``, so it is
   removed from the written pages when the build finishes; the icons are
   drawn by the webfonts (about 0.2 MB, fetched only when an icon shows).
+- myst-nb embeds the executed notebook's ipywidgets state (every widget,
+  including the kernel explorer's PNG) as a JSON script in each page.  The
+  book shows the in-page explorers instead and loads no widget JavaScript,
+  so nothing reads that state: it is removed from the written pages too.
 """
 
 from __future__ import annotations
@@ -24,6 +28,9 @@ from pathlib import Path
 
 _FONTAWESOME_JS = re.compile(
     r'[ \t]*<script[^>]*\bsrc="[^"]*_static/scripts/fontawesome\.js[^"]*"[^>]*></script>\n?')
+_WIDGET_STATE = re.compile(
+    r'[ \t]*<script type="application/vnd\.jupyter\.widget-state\+json">.*?</script>\n?',
+    re.DOTALL)
 
 
 def _is_thebe(asset):
@@ -47,7 +54,7 @@ def _drop_fontawesome_js(app, exception):
         return
     for page in Path(app.outdir).rglob("*.html"):
         text = page.read_text(encoding="utf-8")
-        lean = _FONTAWESOME_JS.sub("", text)
+        lean = _WIDGET_STATE.sub("", _FONTAWESOME_JS.sub("", text))
         if lean != text:
             page.write_text(lean, encoding="utf-8")
 
