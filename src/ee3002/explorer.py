@@ -20,7 +20,8 @@ import numpy as np
 from ee3002.metrics import step_metrics
 from ee3002.printing import html_symbol, symbol_parts
 
-__all__ = ["Explorer", "step_explorer", "controls", "slider_positions", "describe_metrics"]
+__all__ = ["Explorer", "step_explorer", "controls", "slider_positions", "split_curve",
+           "describe_metrics"]
 
 #: Ratio ``high / low`` from which a slider is logarithmic.
 LOG_RATIO = 20.0
@@ -110,6 +111,31 @@ def slider_positions(control):
     return low + f * (high - low)
 
 
+def split_curve(overrides):
+    """Split a curve's overrides into the simulation flag and parameter values.
+
+    Parameters
+    ----------
+    overrides : dict
+        As in ``curves`` of :func:`step_explorer`: parameter values by name,
+        and optionally ``"linear": False`` for the nonlinear simulation.
+
+    Returns
+    -------
+    linear : bool
+        ``False`` when the curve integrates the nonlinear equations.
+    params : dict
+        The parameter overrides, ``{name: value}``.
+
+    Examples
+    --------
+    >>> split_curve({"linear": False, "m": 2.0})
+    (False, {'m': 2.0})
+    """
+    params = {k: v for k, v in overrides.items() if k != "linear"}
+    return bool(overrides.get("linear", True)), params
+
+
 def describe_metrics(metrics, unit):
     """One line of text for the key numbers of a step response.
 
@@ -182,7 +208,7 @@ class Explorer:
         self.input = model._check_signal(input, "input")
         self.curves = dict(curves or {"step response": {}})
         for overrides in self.curves.values():
-            model.values(**{k: v for k, v in overrides.items() if k != "linear"})
+            model.values(**split_curve(overrides)[1])
         self.timepts = model.default_timepts(t_final)
         self.controls = controls(model, amplitude)
         self.sliders = {c["name"]: self._slider(widgets, c) for c in self.controls}
@@ -258,11 +284,11 @@ class Explorer:
         values = self.values()
         result = []
         for overrides in self.curves.values():
-            params = {**values, **{k: v for k, v in overrides.items() if k != "linear"}}
+            linear, params = split_curve(overrides)
             result.append(self.model.step(
                 timepts=self.timepts, output=self.output, input=self.input,
-                amplitude=self.sliders["amplitude"].value,
-                linear=overrides.get("linear", True), **params))
+                amplitude=self.sliders["amplitude"].value, linear=linear,
+                **{**values, **params}))
         return result
 
     def update(self, change=None):

@@ -46,10 +46,12 @@ def step_figure(model, output=None, input=None, amplitude=None, curves=None, t_f
     amplitude = model.step_amplitude if amplitude is None else amplitude
     fig = _figure()
     ax = fig.add_subplot()
+    from ee3002.explorer import split_curve
+
     for label, overrides in (curves or {None: {}}).items():
-        kwargs = {**params, **{k: v for k, v in overrides.items() if k != "linear"}}
+        linear, changed = split_curve(overrides)
         resp = model.step(output=output, input=input, amplitude=amplitude, t_final=t_final,
-                          linear=overrides.get("linear", True), **kwargs)
+                          linear=linear, **{**params, **changed})
         ax.plot(resp.time, resp.outputs, label=label)
     out, inp = model.signals[output], model.signals[input]
     ax.set_xlabel("time t [s]")

@@ -472,9 +472,10 @@ class Model:
                 or not np.all(np.isfinite(timepts)) or timepts[0] < 0:
             raise ValueError("timepts must be finite, increasing from t >= 0 s (the step "
                              "is applied at t = 0 s), with at least 2 points")
+        values = self.values(**params)
         if not linear and not self.is_linear:
-            return self._nonlinear_step(timepts, output, input, amplitude, self.values(**params))
-        a, b, c, d, states = self._stepping_matrices(timepts, params)
+            return self._nonlinear_step(timepts, output, input, amplitude, values)
+        a, b, c, d, states = self._stepping_matrices(timepts, values)
         i, o = self.inputs.index(input), self.outputs.index(output)
         x = amplitude * _exact_states(a, b[:, i], timepts)
         y = c[o] @ x + d[o, i] * amplitude
@@ -482,7 +483,7 @@ class Model:
             timepts, y, x, np.full_like(timepts, amplitude), issiso=True,
             output_labels=[output], input_labels=[input], state_labels=list(states),
             title=f"{self.title}: step of {amplitude:g} {self.signals[input].unit} in {input}",
-            sysname=self.name, params=self.values(**params))
+            sysname=self.name, params=values)
 
     @functools.cache
     def structural_parameters(self, zeros=frozenset()):
@@ -503,7 +504,7 @@ class Model:
             if p.allow_zero and n not in zeros
             and len(self._state_space_form(zeros | {n}).state_names) < order)
 
-    def _stepping_matrices(self, timepts, params):
+    def _stepping_matrices(self, timepts, values):
         """State space for :meth:`step`, with singular perturbation.
 
         A structural parameter (:meth:`structural_parameters`) so small that
@@ -513,14 +514,13 @@ class Model:
         by less than 1e-10 relative (its time constant is below 1e-8 of a
         sample interval).
         """
-        a, b, c, d, states = self.ss_matrices(**params)
-        values = self.values(**params)
+        a, b, c, d, states = self.ss_matrices(**values)
         structural = self.structural_parameters(self._zeros(values))
         if structural and a.size:
             dt = float(np.min(np.diff(timepts)))
             finite = np.all(np.isfinite(a)) and np.all(np.isfinite(b))
             if not finite or np.max(np.abs(np.linalg.eigvals(a))) * dt > STIFF_LIMIT:
-                reduced = {**params, **{n: 0.0 for n in structural}}
+                reduced = {**values, **{n: 0.0 for n in structural}}
                 return self.ss_matrices(**reduced)
         return a, b, c, d, states
 

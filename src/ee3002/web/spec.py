@@ -23,7 +23,7 @@ import math
 import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
 
-from ee3002.explorer import controls
+from ee3002.explorer import controls, split_curve
 from ee3002.printing import html_symbol, symbol_parts
 from ee3002.system import N_TIMEPTS
 
@@ -184,17 +184,16 @@ def explorer_spec(model, output=None, input=None, curves=None, t_final=None, amp
     output = model._check_signal(output, "output")
     input = model._check_signal(input, "input")
     t_final = float(model.default_timepts(t_final)[-1])
-    amplitude = float(getattr(model, "step_amplitude", 1.0) if amplitude is None else amplitude)
+    amplitude = float(model.step_amplitude if amplitude is None else amplitude)
     if not math.isfinite(amplitude):
         raise ValueError(f"amplitude = {amplitude!r} must be finite")
     curves = {"step response": {}} if curves is None else curves
     curve_list = []
     for label, overrides in curves.items():
-        overrides = dict(overrides)
-        linear = bool(overrides.pop("linear", True)) or model.is_linear
-        values = model.values(**overrides)  # validates names and values
-        curve_list.append({"label": str(label), "linear": linear,
-                           "overrides": {n: values[n] for n in overrides}})
+        linear, changed = split_curve(overrides)
+        values = model.values(**changed)  # validates names and values
+        curve_list.append({"label": str(label), "linear": linear or model.is_linear,
+                           "overrides": {n: values[n] for n in changed}})
     sliders = [_slider(c) for c in controls(model, amplitude)]
     return {
         "version": 1,
