@@ -111,26 +111,28 @@ def naive_move(model, explorer):
     return computed - start, time.perf_counter() - start, ys
 
 
-class _CountingOdeint:
-    """Wraps scipy's odeint to record LSODA's right-hand-side evaluations."""
+class _CountingEvaluations:
+    """Wraps ``ee3002.integrate.Integrator.simulate`` to record the
+    right-hand-side evaluations of each nonlinear response."""
 
     def __init__(self):
-        import scipy.integrate
+        from ee3002.integrate import Integrator
 
-        self.module, self.original, self.calls = scipy.integrate, scipy.integrate.odeint, []
+        self.cls, self.original, self.calls = Integrator, Integrator.simulate, []
 
     def __enter__(self):
-        def odeint(*args, **kwargs):
-            result = self.original(*args, **kwargs)
-            if kwargs.get("full_output"):
-                self.calls.append(int(result[1]["nfe"][-1]))
+        original, calls = self.original, self.calls
+
+        def simulate(integrator, *args, **kwargs):
+            result = original(integrator, *args, **kwargs)
+            calls.append(int(result[2]))
             return result
 
-        self.module.odeint = odeint
+        self.cls.simulate = simulate
         return self
 
     def __exit__(self, *exc):
-        self.module.odeint = self.original
+        self.cls.simulate = self.original
 
 
 def measure_model(name, count=MOVES, log=print):
@@ -141,7 +143,7 @@ def measure_model(name, count=MOVES, log=print):
     explorer = Explorer(model, curves=CURVES.get(name))
     compute, redraw, naive_compute, naive_total, mismatch = [], [], [], [], 0.0
     plan = moves(explorer, count + WARMUP)
-    with _CountingOdeint() as counter:
+    with _CountingEvaluations() as counter:
         for k, (slider, value) in enumerate(plan):
             if slider.value == value:
                 continue
@@ -198,8 +200,9 @@ def run(log=print, count=MOVES):
                         "compute ≥ 5× faster", speedup >= SPEEDUP_GOAL))
         if r["rhs_calls"]:
             calls = median(r["rhs_calls"])
-            notes.append(f"{name}, nonlinear curve: LSODA (rtol 1e-11) called the Python "
-                         f"right-hand side {calls:.0f} times per response (median; "
+            notes.append(f"{name}, nonlinear curve: the compiled DOP853 (rtol 1e-11, "
+                         f"ee3002.integrate) evaluated the right-hand side {calls:.0f} times "
+                         "per response (median; "
                          f"{min(r['rhs_calls'])} to {max(r['rhs_calls'])} over the moves: "
                          "the faster the pendulum swings or spins within t_final, the more "
                          f"steps); compute median {ms(c)}, p90 "

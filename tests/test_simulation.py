@@ -210,11 +210,12 @@ def test_dc_motor_steady_speed_final_value_theorem():
 
 # ------------------------------------------------------------ nonlinear pendulum
 def nonlinear_reference(amplitude, t, m=1.0, l=1.0, g=9.81):
-    """Explicit Runge-Kutta (DOP853) at rtol 1e-13: another method than the
-    model's (LSODA), at a tolerance a hundred times tighter."""
+    """LSODA (Adams/BDF multistep) at rtol 1e-13: another family of methods
+    than the model's (Runge-Kutta DOP853, ee3002.integrate), at a tolerance
+    a hundred times tighter."""
     def f(_t, x):
         return [x[1], amplitude / (m * l**2) - g / l * math.sin(x[0])]
-    sol = solve_ivp(f, (0, t[-1]), [0.0, 0.0], method="DOP853", t_eval=t, rtol=1e-13,
+    sol = solve_ivp(f, (0, t[-1]), [0.0, 0.0], method="LSODA", t_eval=t, rtol=1e-13,
                     atol=1e-14)
     return sol.y[0]
 
@@ -227,16 +228,19 @@ def test_nonlinear_pendulum_accurate_to_1e_6(amplitude):
     assert np.max(np.abs(resp.outputs - reference)) < 1e-6
 
 
-@pytest.mark.parametrize("amplitude", [1.0, 15.0])
-def test_nonlinear_pendulum_conserves_energy(amplitude):
+@pytest.mark.parametrize(("amplitude", "m", "l", "g", "relative"), [
+    (1.0, 2.0, 0.5, 9.81, 1e-8), (15.0, 2.0, 0.5, 9.81, 1e-8),
+    # The sliders' fastest corner: ~1.6e5 revolutions in 10 s, 3.7e5 steps
+    # whose local errors (rtol 1e-11) add up; measured 2e-7.
+    (20.0, 0.1, 0.1, 25.0, 1e-6)])
+def test_nonlinear_pendulum_conserves_energy(amplitude, m, l, g, relative):
     """(1/2) m l^2 w^2 - Tc theta + m g l (1 - cos theta) = 0 along the motion."""
     pend = ee3002.model("pendulum")
-    m, l, g = 2.0, 0.5, 9.81
-    resp = pend.step(amplitude=amplitude, linear=False, m=m, l=l)
+    resp = pend.step(amplitude=amplitude, linear=False, m=m, l=l, g=g)
     theta, omega = resp.states
     energy = 0.5 * m * l**2 * omega**2 - amplitude * theta + m * g * l * (1 - np.cos(theta))
     work = amplitude * np.max(np.abs(theta))
-    assert np.max(np.abs(energy)) < 1e-8 * max(work, 1.0)
+    assert np.max(np.abs(energy)) < relative * max(work, 1.0)
 
 
 def test_nonlinear_approaches_linear_for_small_steps():

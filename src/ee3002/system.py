@@ -27,7 +27,7 @@ N_TIMEPTS = 1001
 #: Fastest pole times sample interval beyond which a structural parameter
 #: (e.g. ``La``) counts as zero in :meth:`Model.step`.
 STIFF_LIMIT = 1e8
-#: Tolerances of the nonlinear integration (LSODA, scipy's odeint).
+#: Tolerances of each step of the nonlinear integration (:mod:`ee3002.integrate`).
 NONLINEAR_RTOL = 1e-11
 NONLINEAR_ATOL = 1e-14
 
@@ -441,8 +441,9 @@ class Model:
             Size of the step, in the input's unit.
         linear : bool, optional
             For a nonlinear model, ``False`` integrates the nonlinear
-            equations (LSODA through ``scipy.integrate.odeint``, rtol
-            1e-11, atol 1e-14); ``True`` (default) uses the linearisation.
+            equations (adaptive Dormand–Prince 8(5,3), compiled by numba,
+            rtol 1e-11, atol 1e-14 a step: :mod:`ee3002.integrate`);
+            ``True`` (default) uses the linearisation.
             Linear models always use the exact route.
         **params : float
             Parameter values by name; defaults fill the rest.
@@ -532,40 +533,28 @@ class Model:
                                        self._names)
 
     @functools.cached_property
-    def _nonlinear_functions(self):
+    def _nonlinear_integrator(self):
+        from ee3002.integrate import compile_system
+
         form = self.nonlinear_form
-        args = [*form.states, *form.inputs, *self._symbols]
-        jacobian = form.rhs.jacobian(sp.Matrix(form.states))
-        return (sp.lambdify(args, list(form.rhs), "math"),
-                sp.lambdify(args, list(form.outputs), "math"),
-                sp.lambdify(args, jacobian.tolist(), "math"))
+        return compile_system(list(form.rhs), list(form.outputs), form.states, form.inputs,
+                              self._symbols)
 
     def _nonlinear_step(self, timepts, output, input, amplitude, values):
         import control
-        from scipy.integrate import odeint
 
         form = self.nonlinear_form
-        rhs, out, jacobian = self._nonlinear_functions
         base = self.linear.operating_point
         numbers = {k: float(sp.sympify(v).subs(
             {p.symbol: values[n] for n, p in self.parameters.items()})) for k, v in base.items()}
         x0 = [numbers.get(self._names.get(sig, ""), 0.0) for sig in form.state_signals]
         u = [numbers.get(n, 0.0) for n in self.inputs]
         u[self.inputs.index(input)] += amplitude
-        rest = (*u, *values.values())
         times = np.concatenate([[0.0], timepts]) if timepts[0] > 0 else timepts
-        # The symbolic Jacobian spares LSODA its difference quotients (which
-        # break down for subnormal states, e.g. a 1e-308 N·m step).
-        # x.tolist(): the functions see Python floats, not numpy scalars (the
-        # same numbers, a third less time per call; LSODA makes thousands).
-        states, info = odeint(lambda x, _t: rhs(*x.tolist(), *rest), x0, times,
-                              Dfun=lambda x, _t: jacobian(*x.tolist(), *rest), rtol=NONLINEAR_RTOL,
-                              atol=NONLINEAR_ATOL, mxstep=1_000_000, full_output=True)
-        if info["message"] != "Integration successful.":
-            raise RuntimeError(f"integration of {self.name} failed: {info['message']}")
-        states = states[len(times) - len(timepts):].T
-        k = self.outputs.index(output)
-        y = np.array([out(*x, *rest)[k] for x in states.T.tolist()])
+        states, outputs, _ = self._nonlinear_integrator.simulate(
+            x0, u, list(values.values()), times, NONLINEAR_RTOL, NONLINEAR_ATOL)
+        skip = len(times) - len(timepts)
+        states, y = states[skip:].T, outputs[skip:, self.outputs.index(output)]
         return control.TimeResponseData(
             timepts, y, states, np.full_like(timepts, u[self.inputs.index(input)]),
             issiso=True, output_labels=[output], input_labels=[input],
