@@ -2,6 +2,7 @@
 numerics (run under node) against python's ``Model.step`` and
 ``step_metrics``."""
 
+import contextlib
 import json
 import math
 import re
@@ -331,3 +332,197 @@ def test_js_expm_matches_scipy_on_stiff_systems(tmp_path):
         expected = expm(m)
         js = np.reshape(flat, m.shape)
         np.testing.assert_allclose(js, expected, rtol=1e-9, atol=1e-15 * np.max(np.abs(expected)))
+
+
+# ------------------------------------------------------------ in a real page
+@contextlib.contextmanager
+def browser_page(tmp_path, specs, width=1000):
+    """A Playwright page (Debian's Chromium) showing the explorers of
+    `specs`; page errors are collected in ``page.errors``."""
+    sync_api = pytest.importorskip("playwright.sync_api")
+    if CHROMIUM is None:
+        pytest.skip("chromium is not installed")
+    page_file = tmp_path / "explorers.html"
+    page_file.write_text('<!DOCTYPE html><html><head><meta charset="utf-8"></head><body>'
+                         + "".join(explorer_html(s) for s in specs) + "</body></html>",
+                         encoding="utf-8")
+    with sync_api.sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=[
+            "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+            "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"])
+        try:
+            page = browser.new_page(viewport={"width": width, "height": 800})
+            page.errors = []
+            page.on("pageerror", lambda exc: page.errors.append(str(exc)))
+            page.goto(page_file.as_uri())
+            yield page
+        finally:
+            browser.close()
+
+
+#: Moves every explorer's sliders (big jumps and small nudges) and after each
+#: move reads the plot back from the SVG alone: the polyline through the
+#: samples' x, the y axis from its visible grid lines and labels.  Reports
+#: every sample the curve does not show within rounding (0.05 px; only the
+#: inner points of a horizontal run may be left out), data outside the axis
+#: (clipped), an axis the data fill less than 40 % of, and a Reset that does
+#: not restore the first picture.
+PLOT_PROBE = r"""
+({moves}) => {
+  const E = window.ee3002Explorer, problems = [];
+  const superscript = "⁻⁰¹²³⁴⁵⁶⁷⁸⁹", digits = "-0123456789";
+  let seed = 12345;
+  const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+  document.querySelectorAll("div.ee3002-explorer").forEach((el, e) => {
+    const spec = JSON.parse(document.getElementById(el.id + "-spec").textContent);
+    const handle = E.mount(el, spec);  // again, for its handle
+    const svg = el.querySelector("svg"), initial = svg.innerHTML;
+    const inputs = el.querySelectorAll("input[type=range]");
+    const frame = svg.querySelector("rect.ee-axis"), num = (node, a) => Number(node.getAttribute(a));
+    const left = num(frame, "x"), width = num(frame, "width");
+    const top = num(frame, "y"), bottom = top + num(frame, "height");
+    const time = E.stepResponse(spec, {}, null, 0).time, tf = spec.t_final;
+    const xs = Array.from(time, t => Math.round((left + t / tf * width) * 10) / 10);
+    for (let move = 0; move <= moves; move++) {
+      const what = `explorer ${e} move ${move}`;
+      if (move > 0) {
+        const input = inputs[move % inputs.length], now = Number(input.value);
+        input.value = String(move % 3 ? Math.round(random() * 1000)
+          : Math.min(1000, Math.max(0, now + Math.round(10 * random()) - 5)));
+        input.dispatchEvent(new Event("input", {bubbles: true}));
+      }
+      // the y axis: the grid lines across the plot and the labels next to them
+      const grid = Array.from(svg.querySelectorAll("line.ee-grid")).filter(l => num(l, "y1") === num(l, "y2")
+        && num(l, "x1") === left && num(l, "x2") === left + width).map(l => num(l, "y1"));
+      const labels = Array.from(svg.querySelectorAll("text[text-anchor=end]")).filter(t => t.textContent);
+      const title = Array.from(svg.querySelectorAll("text")).find(t => t.getAttribute("transform"));
+      const sup = /×10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)/.exec(title.textContent);
+      const exp = sup ? Number(Array.from(sup[1], c => digits[superscript.indexOf(c)]).join("")) : 0;
+      const valueAt = y => {
+        const label = labels.reduce((a, b) => (Math.abs(num(a, "y") - 4 - y) <= Math.abs(num(b, "y") - 4 - y) ? a : b));
+        return Number(label.textContent) * Math.pow(10, exp);
+      };
+      const yLow = Math.max(...grid), yHigh = Math.min(...grid);
+      const vLow = valueAt(yLow), vHigh = valueAt(yHigh), perPx = (vHigh - vLow) / (yLow - yHigh);
+      const value = y => vLow + (yLow - y) * perPx;
+      if (!(yLow === bottom && yHigh === top && grid.length >= 2 && perPx > 0)) {
+        problems.push(`${what}: axis ${[yLow, yHigh, grid.length, perPx]}`);
+        continue;
+      }
+      const {params, amplitude} = handle.values();
+      let dataLow = 0, dataHigh = 0;
+      svg.querySelectorAll("polyline").forEach((line, c) => {
+        const y = E.stepResponse(spec, params, amplitude, c).y;
+        if (!y.every(Number.isFinite)) return;  // drawn along the bottom: not checked
+        const points = line.getAttribute("points").trim().split(/\s+/).map(p => p.split(",").map(Number));
+        let j = 0, runY = null, worst = 0;
+        for (let k = 0; k < xs.length; k++) {
+          let py;
+          if (j < points.length && points[j][0] === xs[k]) {
+            py = points[j++][1];
+            if (runY !== null && py !== runY) problems.push(`${what} curve ${c}: left out sample ${k - 1} is off the run`);
+            runY = null;
+          } else {
+            if (k === 0 || j === 0) { problems.push(`${what} curve ${c}: sample ${k} missing`); break; }
+            py = runY = points[j - 1][1];  // only the inner points of a horizontal run may be left out
+          }
+          worst = Math.max(worst, Math.abs(value(py) - y[k]) / Math.abs(perPx));
+          dataLow = Math.min(dataLow, y[k]);
+          dataHigh = Math.max(dataHigh, y[k]);
+        }
+        if (j !== points.length || runY !== null) problems.push(`${what} curve ${c}: points do not match the samples`);
+        if (!(worst <= 0.051)) problems.push(`${what} curve ${c}: a sample is drawn ${worst} px off`);
+      });
+      const span = vHigh - vLow, slack = 1e-9 * span;
+      if (dataLow < vLow - slack || dataHigh > vHigh + slack) problems.push(`${what}: data clipped`);
+      if (dataHigh - dataLow > 0 && dataHigh - dataLow < 0.4 * span - slack) problems.push(`${what}: data fill under 40 % of the axis`);
+    }
+    el.querySelector("button").click();
+    if (svg.innerHTML !== initial) problems.push(`explorer ${e}: Reset did not restore the plot`);
+    // a larger step widens the axis, which still fits the default response
+    const step = inputs[inputs.length - 1];
+    step.value = String(Math.min(1000, Math.round(1.4 * Number(step.value)) + 1));
+    step.dispatchEvent(new Event("input", {bubbles: true}));
+    el.querySelector("button").click();
+    if (svg.innerHTML !== initial) problems.push(`explorer ${e}: Reset after a larger step did not restore the plot`);
+  });
+  return problems;
+}
+"""
+
+
+def test_plot_shows_every_sample_on_an_axis_that_fits(tmp_path):
+    specs = [explorer_spec(ee3002.model("pendulum"),
+                           curves={"linear": {}, "nonlinear": {"linear": False}}),
+             explorer_spec(ee3002.model("dc_motor"), curves={"La": {}, "La = 0": {"La": 0.0}}),
+             explorer_spec(ee3002.model("satellite")),
+             explorer_spec(ee3002.model("quarter_car"), output="x"),
+             explorer_spec(ee3002.model("bridged_tee"))]
+    with browser_page(tmp_path, specs) as page:
+        problems = page.evaluate(PLOT_PROBE, {"moves": 60})
+        assert page.errors == []
+    assert problems == []
+
+
+def test_explorer_box_is_contained_and_as_tall_as_its_content(tmp_path):
+    """The explorer lays out inside a size-contained box (a relayout
+    boundary) whose height a ResizeObserver keeps equal to the content's."""
+    spec = explorer_spec(ee3002.model("pendulum"), curves={"linear": {}, "nonlinear": {"linear": False}})
+    state = """async () => {
+      await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const box = document.querySelector(".ee-box"), body = box.firstElementChild;
+      return {contain: getComputedStyle(box).contain, box: box.getBoundingClientRect().height,
+              body: body.getBoundingClientRect().height};
+    }"""
+    with browser_page(tmp_path, [spec], width=1000) as page:
+        wide = page.evaluate(state)
+        assert "size" in wide["contain"] and "layout" in wide["contain"]
+        assert wide["box"] == wide["body"] > 300
+        page.set_viewport_size({"width": 340, "height": 800})  # the key numbers wrap
+        narrow = page.evaluate(state)
+        assert narrow["box"] == narrow["body"] != wide["body"]
+        page.evaluate("""() => { const s = document.querySelector("input[type=range]");
+                                 s.value = "0"; s.dispatchEvent(new Event("input")); }""")
+        moved = page.evaluate(state)
+        assert moved["box"] == moved["body"]
+        page.emulate_media(media="print")  # no fixed height on paper
+        assert page.evaluate(state)["contain"] == "none"
+        assert page.errors == []
+
+
+def test_spec_nonlinear_code_computes_state_free_parts_once():
+    import sympy as sp
+
+    from ee3002.web.spec import _split_constants
+
+    x, v = sp.symbols("x v")
+    a, b, k, u = sp.symbols("a b k u", positive=True)
+    exprs = [v, u / (a * b**2) - k * sp.sin(x) / b + a * v**2 * sp.cos(k * x + u)]
+    rhs, constants = _split_constants(exprs, (x, v))
+    assert all(not c.free_symbols & {x, v} for c in constants.values())
+    assert [sp.simplify(r.xreplace(constants) - e) for r, e in zip(rhs, exprs)] == [0, 0]
+    # lone symbols and numbers stay as they are
+    assert set(constants.values()) == {u / (a * b**2), -k / b}
+    nonlinear = explorer_spec(ee3002.model("pendulum"),
+                              curves={"nonlinear": {"linear": False}})["nonlinear"]
+    assert "Math.sin(x[0])" in nonlinear["rhs"] and "p[" not in nonlinear["rhs"]
+    assert "Math.pow" not in nonlinear["rhs"] and "out[o + 1] = " in nonlinear["rhs"]
+
+
+@needs_node
+def test_js_nonlinear_pendulum_is_close_to_python(tmp_path):
+    """The DOP853 integration agrees with python's far inside the 1e-6 of
+    the general test, swinging and going over the top."""
+    model = ee3002.model("pendulum")
+    spec = explorer_spec(model, curves={"nonlinear": {"linear": False}})
+    points = [({}, 1.0), ({}, 15.0), ({"m": 0.5, "l": 0.3, "g": 20.0}, 2.0),
+              ({"m": 2.0, "l": 2.0, "g": 1.5}, 20.0)]
+    cases = []
+    for params, amplitude in points:
+        resp = model.step(amplitude=amplitude, linear=False, **params)
+        cases.append({"spec": 0, "params": params, "amplitude": amplitude, "curve": 0,
+                      "time": resp.time.tolist(), "y": np.asarray(resp.outputs).tolist()})
+    for case, result in zip(cases, run_node(tmp_path, [spec], cases)):
+        py = np.asarray(case["y"])
+        np.testing.assert_allclose(result["y"], py, rtol=1e-8, atol=1e-12 * np.max(np.abs(py)),
+                                   err_msg=str(case["params"]))

@@ -4,9 +4,10 @@
  * the model's numerics as JavaScript source printed by sympy.  This file
  * evaluates it: linear curves exactly, by the matrix exponential of
  * [[A, B], [0, 0]] dt (Pade 13, scaling and squaring, as scipy's expm);
- * nonlinear curves by an adaptive Dormand-Prince 5(4) integrator; key numbers
- * by a port of ee3002.metrics.step_metrics.  mount() builds the sliders, an
- * SVG plot and a text alternative.  No network, no fonts, no libraries.
+ * nonlinear curves by an adaptive Dormand-Prince 8(5,3) integrator (as
+ * python's); key numbers by a port of ee3002.metrics.step_metrics.  mount()
+ * builds the sliders, an SVG plot and a text alternative.  No network, no
+ * fonts, no libraries.
  */
 (function () {
   "use strict";
@@ -156,53 +157,93 @@
     return y;
   }
 
-  // Dormand-Prince 5(4) tableau.
-  const DP_A = [[], [1 / 5], [3 / 40, 9 / 40], [44 / 45, -56 / 15, 32 / 9],
-    [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729],
-    [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656],
-    [35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84]];
-  const DP_E = [71 / 57600, 0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40];
-  const RTOL = 1e-10, ATOL = 1e-12;
+  // Dormand-Prince 8(5,3) (Hairer, Norsett and Wanner, Solving Ordinary
+  // Differential Equations I, II.10), the tableau of scipy.integrate.DOP853
+  // that python's Model.step uses too (ee3002.integrate).  DOP_A[s - 1]
+  // combines the stages before stage s; its last row is the 8th-order
+  // solution.  DOP_E5 and DOP_E3 give the 5th- and 3rd-order error estimates.
+  const DOP_A = [
+    [0.05260015195876773],
+    [0.0197250569845379, 0.0591751709536137],
+    [0.02958758547680685, 0, 0.08876275643042054],
+    [0.2413651341592667, 0, -0.8845494793282861, 0.924834003261792],
+    [0.037037037037037035, 0, 0, 0.17082860872947386, 0.12546768756682242],
+    [0.037109375, 0, 0, 0.17025221101954405, 0.06021653898045596, -0.017578125],
+    [0.03709200011850479, 0, 0, 0.17038392571223998, 0.10726203044637328, -0.015319437748624402,
+      0.008273789163814023],
+    [0.6241109587160757, 0, 0, -3.3608926294469414, -0.868219346841726, 27.59209969944671,
+      20.154067550477894, -43.48988418106996],
+    [0.47766253643826434, 0, 0, -2.4881146199716677, -0.590290826836843, 21.230051448181193,
+      15.279233632882423, -33.28821096898486, -0.020331201708508627],
+    [-0.9371424300859873, 0, 0, 5.186372428844064, 1.0914373489967295, -8.149787010746927,
+      -18.52006565999696, 22.739487099350505, 2.4936055526796523, -3.0467644718982196],
+    [2.273310147516538, 0, 0, -10.53449546673725, -2.0008720582248625, -17.9589318631188,
+      27.94888452941996, -2.8589982771350235, -8.87285693353063, 12.360567175794303,
+      0.6433927460157636],
+    [0.054293734116568765, 0, 0, 0, 0, 4.450312892752409, 1.8915178993145003, -5.801203960010585,
+      0.3111643669578199, -0.1521609496625161, 0.20136540080403034, 0.04471061572777259]];
+  const DOP_E5 = [0.01312004499419488, 0, 0, 0, 0, -1.2251564463762044, -0.4957589496572502,
+    1.6643771824549864, -0.35032884874997366, 0.3341791187130175, 0.08192320648511571,
+    -0.022355307863886294];
+  const DOP_E3 = [-0.18980075407240762, 0, 0, 0, 0, 4.450312892752409, 1.8915178993145003,
+    -5.801203960010585, -0.4226823213237919, -0.1521609496625161, 0.20136540080403034,
+    0.02265179219836082];
+  // Far below what the plot shows (1e-4) and than agreement with python
+  // needs (1e-6; python's tolerances: rtol 1e-11, atol 1e-14).
+  const RTOL = 1e-9, ATOL = 1e-12;
 
-  /** Integrate the autonomous x' = f(x) through the sample times, calling
-   * sample(k, x) at each; adaptive Dormand-Prince 5(4), steps end on samples. */
-  function integrate(f, x, times, sample) {
-    const n = x.length, k = new Array(7), xs = [];
-    for (let s = 0; s < 7; s++) xs.push(new Float64Array(n));
+  /** Source of one DOP853 step attempt for n states: the tableau's non-zero
+   * coefficients written out as literals (twice as fast as loops over it).
+   * k holds 13 stages of n derivatives, k[0..n) = rhs(x) on entry; the
+   * function writes the stages and the new state xn and returns the error
+   * norm (scipy's: the 5th-order estimate damped by the 3rd-order one). */
+  function stepSource(n) {
+    const sum = (coefs, m) => coefs.map((a, j) => (a ? `${a} * k[${j * n + m}]` : ""))
+      .filter(Boolean).join(" + ");
+    let src = "";
+    DOP_A.forEach((row, i) => {
+      const s = i + 1, into = s < 12 ? "stage" : "xn";
+      for (let m = 0; m < n; m++) src += `${into}[${m}] = x[${m}] + h * (${sum(row, m)});\n`;
+      src += `rhs(${into}, c, k, ${s * n});\n`;  // stage 12 is rhs(xn), the next step's first
+    });
+    src += "let e5 = 0, e3 = 0, scale, d5, d3;\n";
+    for (let m = 0; m < n; m++) {
+      src += `scale = ${ATOL} + ${RTOL} * Math.max(Math.abs(x[${m}]), Math.abs(xn[${m}]));\n` +
+        `d5 = (${sum(DOP_E5, m)}) / scale;\nd3 = (${sum(DOP_E3, m)}) / scale;\n` +
+        "e5 += d5 * d5;\ne3 += d3 * d3;\n";
+    }
+    return src + `return e5 === 0 && e3 === 0 ? 0 : h * e5 / Math.sqrt((e5 + 0.01 * e3) * ${n});`;
+  }
+
+  /** Integrate the autonomous x' = rhs(x, c) from x0 through the sample
+   * times, calling sample(k, x) at each; adaptive DOP853 with every step
+   * ending on a sample (as python's, so samples are never interpolated).
+   * False if the step size collapsed or the step budget ran out. */
+  function integrate(code, c, x0, times, sample) {
+    const n = x0.length, k = new Float64Array(13 * n), stage = new Float64Array(n);
+    let x = Float64Array.from(x0), xn = new Float64Array(n);
     let t = times[0], h = (times[1] - times[0]) / 4, budget = 1e6;
-    k[0] = f(x);
+    code.rhs(x, c, k, 0);
     sample(0, x);
     for (let i = 1; i < times.length; i++) {
-      while (t < times[i]) {
-        const last = t + h >= times[i], hs = last ? times[i] - t : h;
-        for (let s = 1; s < 7; s++) {
-          const a = DP_A[s], stage = xs[s];
-          for (let c = 0; c < n; c++) {
-            let v = 0;
-            for (let j = 0; j < s; j++) v += a[j] * k[j][c];
-            stage[c] = x[c] + hs * v;
-          }
-          k[s] = f(stage);
-        }
-        const x5 = xs[6];
-        let err = 0;
-        for (let c = 0; c < n; c++) {
-          let e = 0;
-          for (let j = 0; j < 7; j++) e += DP_E[j] * k[j][c];
-          const sc = ATOL + RTOL * Math.max(Math.abs(x[c]), Math.abs(x5[c]));
-          err += (hs * e / sc) ** 2;
-        }
-        err = Math.sqrt(err / n);
-        const grow = err === 0 ? 5 : Math.min(5, Math.max(0.2, 0.9 * Math.pow(err, -0.2)));
+      const ti = times[i];
+      while (t < ti) {
+        const last = t + h >= ti, hs = last ? ti - t : h;
+        const err = code.step(code.rhs, c, x, xn, stage, k, hs);
+        // err^(-1/8) by square roots: Math.pow took a sixth of the time
+        const factor = 0.9 / Math.sqrt(Math.sqrt(Math.sqrt(err)));
         if (--budget < 0) return false;
-        if (!(err <= 1)) {
-          h = hs * Math.min(1, grow);
-          if (!(h > 1e-14 * Math.abs(t))) return false;
+        if (!(err <= 1)) {  // rejected (or NaN): shrink and retry
+          h = hs * (Number.isFinite(err) ? Math.max(0.2, factor) : 0.2);
+          if (!(h > 1e-14 * Math.max(Math.abs(t), Math.abs(ti)))) return false;
           continue;
         }
-        [x, xs[6]] = [x5, x];  // accept: recycle the old state's storage
-        k[0] = k[6];
-        t = last ? times[i] : t + hs;
+        const grow = err === 0 ? 10 : Math.min(10, factor);
+        const old = x;
+        x = xn;
+        xn = old;
+        for (let j = 0; j < n; j++) k[j] = k[12 * n + j];
+        t = last ? ti : t + hs;
         h = last ? Math.max(h, hs * grow) : hs * grow;
       }
       sample(i, x);
@@ -219,7 +260,10 @@
       const nl = spec.nonlinear;
       c = {
         linear: spec.linear.variants.map(v => new Function("p", v.code)),
-        rhs: nl && new Function("x", "u", "p", nl.rhs),
+        constants: nl && new Function("u", "p", nl.constants),
+        rhs: nl && new Function("x", "c", "out", "o", nl.rhs),
+        // one per spec, so that its calls of rhs stay monomorphic (inlined)
+        step: nl && new Function("rhs", "c", "x", "xn", "stage", "k", "h", stepSource(nl.n_states)),
         output: nl && new Function("x", "u", "p", nl.output),
         initial: nl && new Function("p", nl.initial),
         time: timeGrid(spec.t_final, spec.n_points),
@@ -234,6 +278,10 @@
    * win); amplitude in the input's unit (default: the spec's).  Returns
    * {time [s], y [output unit]} as Float64Arrays. */
   function stepResponse(spec, params, amplitude, curveIndex) {
+    return {time: compile(spec).time.slice(), y: response(spec, params, amplitude, curveIndex)};
+  }
+
+  function response(spec, params, amplitude, curveIndex) {
     const code = compile(spec), curve = spec.curves[curveIndex || 0];
     const p = {};
     for (const s of spec.parameters) p[s.name] = s.default;
@@ -243,23 +291,18 @@
     if (curve.linear) {
       const key = spec.linear.allow_zero.filter(name => p[name] === 0).join(",");
       const abcd = code.linear[spec.linear.select[key]](p);
-      return {time: time.slice(), y: linearResponse(abcd, u, spec.t_final / (count - 1), count)};
+      return linearResponse(abcd, u, spec.t_final / (count - 1), count);
     }
     const [x0, u0] = code.initial(p), inputs = u0.slice(), y = new Float64Array(count);
     inputs[spec.nonlinear.input_index] += u;
-    const ok = integrate(x => code.rhs(x, inputs, p), Float64Array.from(x0), time,
+    const ok = integrate(code, code.constants(inputs, p), x0, time,
       (k, x) => { y[k] = code.output(x, inputs, p); });
     if (!ok) y.fill(NaN);
-    return {time: time.slice(), y};
+    return y;
   }
 
   // ------------------------------------------------------------------ metrics
   const SETTLING_BAND = 0.02, RISE_LIMITS = [0.1, 0.9];
-
-  function firstIndex(y, test) {
-    for (let i = 0; i < y.length; i++) if (test(y[i])) return i;
-    return 0;  // as numpy.argmax of an all-false array
-  }
 
   /** Port of ee3002.metrics.step_metrics: same keys, same definitions. */
   function metrics(time, y) {
@@ -277,16 +320,23 @@
     for (let i = len - Math.max(2, Math.floor(len / 10)); i < len; i++) {
       if (Math.abs(y[i] - yf) > band) return result;
     }
-    const fraction = Array.from(y, v => v / change);
-    const low = firstIndex(fraction, v => v >= RISE_LIMITS[0]);
-    const high = firstIndex(fraction, v => v >= RISE_LIMITS[1]);
-    let lastOut = -1;
-    for (let i = 0; i < len; i++) if (Math.abs(y[i] - yf) > band) lastOut = i;
+    // One pass over the fractions y / change, as python's: the first
+    // crossings of the rise limits, their maximum, the last sample outside
+    // the band.
+    let low = -1, high = -1, top = -Infinity, lastOut = -1;
+    for (let i = 0; i < len; i++) {
+      const f = y[i] / change;
+      if (low < 0 && f >= RISE_LIMITS[0]) low = i;
+      if (high < 0 && f >= RISE_LIMITS[1]) high = i;
+      if (f > top) top = f;
+      if (Math.abs(y[i] - yf) > band) lastOut = i;
+    }
     const kSettle = lastOut < 0 ? 0 : Math.min(lastOut + 1, len - 1);
     result.settled = true;
-    result.rise_time = time[high] - time[low];
+    // never crossed: index 0, as numpy.argmax of an all-false array
+    result.rise_time = time[Math.max(high, 0)] - time[Math.max(low, 0)];
     result.settling_time = time[kSettle] - time[0];
-    result.overshoot = Math.max(0, Math.max.apply(null, fraction) - 1) * 100;
+    result.overshoot = Math.max(0, top - 1) * 100;
     return result;
   }
 
@@ -309,11 +359,14 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
 .ee3002-explorer svg{display:block;width:100%;height:auto;margin-top:.5em}
 .ee3002-explorer svg text{fill:currentColor;font-size:13px}
 .ee3002-explorer .ee-axis{stroke:currentColor;fill:none}
-.ee3002-explorer .ee-grid{stroke:currentColor;stroke-opacity:.15}
+.ee3002-explorer .ee-grid{stroke:currentColor;stroke-opacity:.15;stroke-linecap:butt}
 .ee3002-explorer .ee-curve{fill:none;stroke-width:2;stroke-linejoin:round}
 .ee3002-explorer .ee-c0{stroke:var(--ee-c0)}.ee3002-explorer .ee-c1{stroke:var(--ee-c1);stroke-dasharray:8 4}
 .ee3002-explorer .ee-c2{stroke:var(--ee-c2);stroke-dasharray:2 3}.ee3002-explorer .ee-c3{stroke:var(--ee-c3);stroke-dasharray:9 3 2 3}
-.ee3002-explorer .ee-metrics{margin:.5em 0 0;padding-left:1.2em}`;
+.ee3002-explorer .ee-metrics{margin:.5em 0 0;padding-left:1.2em}
+.ee3002-explorer .ee-box{margin:0;padding:0;border:0}.ee3002-explorer .ee-body{display:flow-root}
+.ee3002-explorer .ee-sized{contain:size layout}
+@media print{.ee3002-explorer .ee-box{contain:none;height:auto!important}}`;
 
   function fmt(v) {
     if (v === 0) return "0";
@@ -373,6 +426,15 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
     return Math.round(clamp((v - s.min) / (s.max - s.min)) * STEPS);
   }
 
+  // y coordinates with one decimal as text, by tenths (0 to H): turning
+  // fractional numbers into text was most of the cost of a curve's points.
+  let tenthsText = null;
+
+  function tenths() {
+    if (!tenthsText) tenthsText = Array.from({length: 10 * H + 1}, (_, i) => String(i / 10));
+    return tenthsText;
+  }
+
   let mounted = 0;
 
   /** Build the explorer UI for spec inside element (its content is
@@ -386,8 +448,12 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
     const uid = (element.id || "ee3002-explorer") + "-" + (++mounted);
     element.classList.add("ee3002-explorer");
     element.textContent = "";
+    // box > body: see the ResizeObserver below.
+    const box = el(doc, "div", {class: "ee-box"}), body = el(doc, "div", {class: "ee-body"});
+    box.append(body);
+    element.append(box);
     const out = spec.output, inp = spec.input, unit = u => (u ? " [" + u + "]" : "");
-    element.append(el(doc, "p", {class: "ee-title"},
+    body.append(el(doc, "p", {class: "ee-title"},
       [spec.title + ": step response of the " + out.description + " to a step in the " + inp.description]));
 
     const sliders = spec.parameters.concat([Object.assign({}, spec.amplitude, {amplitude: true})]);
@@ -399,7 +465,7 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
         (s.amplitude ? ["step "] : []).concat(symbolNodes(doc, s.symbol), [unit(s.unit)]));
       const input = el(doc, "input", {type: "range", id, min: 0, max: STEPS, step: 1,
         "aria-describedby": id + "-out"});
-      const readout = el(doc, "output", {id: id + "-out", for: id});
+      const readout = doc.createTextNode("");
       input.addEventListener("input", () => {
         values[i] = toValue(s, Number(input.value));
         show(i);
@@ -407,11 +473,11 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
       });
       inputs.push(input);
       readouts.push(readout);
-      controls.append(label, input, readout);
+      controls.append(label, input, el(doc, "output", {id: id + "-out", for: id}, [readout]));
     });
     function show(i) {
       const s = sliders[i], text = fmt(values[i]) + (s.unit ? " " + s.unit : "");
-      readouts[i].textContent = text;
+      readouts[i].data = text;
       inputs[i].setAttribute("aria-valuetext", text);
     }
     const resetButton = el(doc, "button", {type: "button"}, ["Reset"]);
@@ -423,9 +489,24 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
     const svg = el(doc, "svg", {viewBox: `0 0 ${W} ${H}`, role: "img",
       "aria-label": `Plot of ${out.name}${unit(out.unit)} against time t [${tUnit}]; key numbers below`},
       [], SVG);
-    const axes = el(doc, "g", {}, [], SVG);
+    const x0 = BOX.left, x1 = W - BOX.right, y0 = H - BOX.bottom, y1 = BOX.top;
+    // The time axis, the frame and the labels never change; the y ticks are
+    // a pool of line + label pairs, updated in place when the range changes.
+    const yGrid = el(doc, "g", {}, [], SVG), frame = el(doc, "g", {}, [], SVG);
+    const tStep = niceStep(tf * tScale / 5);
+    const tDecimals = Math.max(0, -Math.floor(Math.log10(tStep) + 1e-9));
+    for (let v = 0, k = 0; v <= tf * tScale * (1 + 1e-9); v = (++k) * tStep) {
+      const x = x0 + v / (tf * tScale) * (x1 - x0);
+      frame.append(el(doc, "line", {class: "ee-grid", x1: x, x2: x, y1: y0, y2: y1}, [], SVG),
+        el(doc, "text", {x, y: y0 + 16, "text-anchor": "middle"}, [v.toFixed(tDecimals)], SVG));
+    }
+    const yUnit = doc.createTextNode("");
+    frame.append(el(doc, "rect", {class: "ee-axis", x: x0, y: y1, width: x1 - x0, height: y0 - y1}, [], SVG),
+      el(doc, "text", {x: (x0 + x1) / 2, y: H - 6, "text-anchor": "middle"}, [`time t [${tUnit}]`], SVG),
+      el(doc, "text", {transform: `translate(14 ${(y0 + y1) / 2}) rotate(-90)`, "text-anchor": "middle"},
+        symbolNodes(doc, out.symbol, SVG).concat([yUnit]), SVG));
     const legend = el(doc, "g", {}, [], SVG);
-    svg.append(axes, legend);
+    svg.append(yGrid, frame, legend);
     let legendX = BOX.left;
     const lines = spec.curves.map((c, i) => {
       const cls = "ee-curve ee-c" + (i % 4);
@@ -436,71 +517,120 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
     });
     svg.append.apply(svg, lines);
     const text = el(doc, "ul", {class: "ee-metrics", "aria-live": "polite"});
-    element.append(controls, resetButton, svg, text);
+    const items = spec.curves.map(() => {
+      const item = doc.createTextNode("");
+      text.append(el(doc, "li", {}, [item]));
+      return item;
+    });
+    body.append(controls, resetButton, svg, text);
 
-    let axesKey = "";
+    // Size containment makes the box a relayout boundary: a slider move then
+    // lays out the explorer alone, not the whole page (on a book page that
+    // was most of the layout time).  The box's height follows its content
+    // through a ResizeObserver, whose callback runs before the frame is
+    // painted, so the page never shows a stale height.
+    if (typeof ResizeObserver === "function") {
+      new ResizeObserver(entries => {
+        box.style.height = entries[entries.length - 1].contentRect.height + "px";
+        box.classList.add("ee-sized");
+      }).observe(body);
+    }
 
-    function drawAxes(lo, hi, step) {
-      const key = [lo, hi, step].join();
-      if (key === axesKey) return;
-      axesKey = key;
-      axes.textContent = "";
-      const x0 = BOX.left, x1 = W - BOX.right, y0 = H - BOX.bottom, y1 = BOX.top;
+    // x text of every sample ("x," with one decimal), as the time grid is fixed
+    const sx = (x1 - x0) / tf, xText = Array.from(time, (t, k) =>
+      (k ? " " : "") + Math.round((x0 + t * sx) * 10) / 10 + ",");
+    const rows = new Float64Array(time.length);  // y of the samples, in tenths
+    const drawn = [];  // the points of each curve
+    const yTicks = [];  // {line, label, text, y}: a grid line and its label
+    let axis = null;  // the y range shown: {lo, hi, step}
+
+    function yAxis(ys) {
+      // Keep the range while all the data lie in it and fill at least 40 %
+      // of it, so that small moves redraw the curve only.
+      let lo = 0, hi = 0;
+      for (const y of ys) for (const v of y) if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
+      if (axis && lo >= axis.lo && hi <= axis.hi && hi - lo >= 0.4 * (axis.hi - axis.lo)) return axis;
+      if (hi - lo === 0) { hi = 1; lo = -1; }
+      const step = niceStep((hi - lo) / 5);
+      return {lo: Math.floor(lo / step + 1e-9) * step, hi: Math.ceil(hi / step - 1e-9) * step, step};
+    }
+
+    // Enough for any range of yAxis (at most 10 ticks).  Unused ticks are
+    // emptied, not removed (inserting or removing nodes makes the browser
+    // recheck the page's :has() rules; the book theme has some) nor hidden
+    // by a presentation attribute (that restyles them): a zero-length line
+    // and an empty label at y = 0, the same whatever came before.
+    const MAX_TICKS = 11;
+
+    function setTick(k, y, label) {
+      let tick = yTicks[k];
+      if (!tick) {
+        const text = doc.createTextNode("");
+        tick = {line: el(doc, "line", {class: "ee-grid", x1: x0, x2: x0, y1: 0, y2: 0}, [], SVG),
+          label: el(doc, "text", {x: x0 - 6, y: 0, "text-anchor": "end"}, [text], SVG),
+          text, y: 0, shown: false};
+        yTicks.push(tick);
+        yGrid.append(tick.line, tick.label);
+      }
+      const shown = label !== "";
+      if (tick.shown !== shown) {
+        tick.shown = shown;
+        tick.line.setAttribute("x2", shown ? x1 : x0);
+      }
+      if (tick.y !== y) {  // attributes are only written when they change
+        tick.y = y;
+        tick.line.setAttribute("y1", y);
+        tick.line.setAttribute("y2", y);
+        tick.label.setAttribute("y", shown ? y + 4 : 0);
+      }
+      if (tick.text.data !== label) tick.text.data = label;
+    }
+
+    function drawYAxis({lo, hi, step}) {
       const big = Math.max(Math.abs(lo), Math.abs(hi));
       const exp = big < 1e-2 || big >= 1e4 ? 3 * Math.floor(Math.log10(big) / 3) : 0;
       const yDecimals = Math.max(0, -Math.floor(Math.log10(step / Math.pow(10, exp)) + 1e-9));
-      for (let v = lo, k = 0; v <= hi + step / 2; v = lo + (++k) * step) {
-        const y = y0 - (v - lo) / (hi - lo) * (y0 - y1);
-        axes.append(el(doc, "line", {class: "ee-grid", x1: x0, x2: x1, y1: y, y2: y}, [], SVG),
-          el(doc, "text", {x: x0 - 6, y: y + 4, "text-anchor": "end"},
-            [(v / Math.pow(10, exp)).toFixed(yDecimals).replace(/^-(0\.?0*)$/, "$1")], SVG));
+      let k = 0;
+      for (let v = lo; v <= hi + step / 2; v = lo + (++k) * step) {
+        setTick(k, y0 - (v - lo) / (hi - lo) * (y0 - y1),
+          (v / Math.pow(10, exp)).toFixed(yDecimals).replace(/^-(0\.?0*)$/, "$1"));
       }
-      const tStep = niceStep(tf * tScale / 5);
-      const tDecimals = Math.max(0, -Math.floor(Math.log10(tStep) + 1e-9));
-      for (let v = 0, k = 0; v <= tf * tScale * (1 + 1e-9); v = (++k) * tStep) {
-        const x = x0 + v / (tf * tScale) * (x1 - x0);
-        axes.append(el(doc, "line", {class: "ee-grid", x1: x, x2: x, y1: y0, y2: y1}, [], SVG),
-          el(doc, "text", {x, y: y0 + 16, "text-anchor": "middle"}, [v.toFixed(tDecimals)], SVG));
-      }
-      axes.append(el(doc, "rect", {class: "ee-axis", x: x0, y: y1, width: x1 - x0, height: y0 - y1}, [], SVG),
-        el(doc, "text", {x: (x0 + x1) / 2, y: H - 6, "text-anchor": "middle"}, [`time t [${tUnit}]`], SVG),
-        el(doc, "text", {transform: `translate(14 ${(y0 + y1) / 2}) rotate(-90)`, "text-anchor": "middle"},
-          symbolNodes(doc, out.symbol, SVG).concat(
-            [" [" + (exp ? "×10" + superscript(exp) + (out.unit ? " " : "") : "") + out.unit + "]"]), SVG));
+      for (; k < Math.max(MAX_TICKS, yTicks.length); k++) setTick(k, 0, "");  // hidden, in a fixed state
+      const text = " [" + (exp ? "×10" + superscript(exp) + (out.unit ? " " : "") : "") + out.unit + "]";
+      if (yUnit.data !== text) yUnit.data = text;
     }
 
     function update() {
       const {params, amplitude} = current();
-      const ys = spec.curves.map((c, i) => stepResponse(spec, params, amplitude, i).y);
-      let lo = 0, hi = 0;
-      for (const y of ys) for (const v of y) if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
-      if (hi - lo === 0) { hi = 1; lo = -1; }
-      const step = niceStep((hi - lo) / 5);
-      lo = Math.floor(lo / step + 1e-9) * step;
-      hi = Math.ceil(hi / step - 1e-9) * step;
-      drawAxes(lo, hi, step);
-      const sx = (W - BOX.left - BOX.right) / tf, sy = (H - BOX.top - BOX.bottom) / (hi - lo);
-      const items = [];
+      const ys = spec.curves.map((c, i) => response(spec, params, amplitude, i));
+      const next = yAxis(ys);
+      if (next !== axis) {
+        if (!axis || next.lo !== axis.lo || next.hi !== axis.hi || next.step !== axis.step) drawYAxis(next);
+        axis = next;
+      }
+      const {lo, hi} = axis, sy = (y0 - y1) / (hi - lo), yText = tenths(), last = time.length - 1;
+      const point = k => xText[k] + (yText[rows[k]] || String(rows[k] / 10));
       ys.forEach((y, i) => {
-        const pts = new Array(y.length);
-        for (let k = 0; k < y.length; k++) {
+        for (let k = 0; k <= last; k++) {
           const v = Number.isFinite(y[k]) ? Math.min(hi, Math.max(lo, y[k])) : lo;
-          pts[k] = Math.round((BOX.left + time[k] * sx) * 10) / 10 + "," +
-            Math.round((H - BOX.bottom - (v - lo) * sy) * 10) / 10;
+          rows[k] = Math.round((y0 - (v - lo) * sy) * 10);
         }
-        lines[i].setAttribute("points", pts.join(" "));
+        // The inner points of a horizontal run draw nothing: left out.
+        let points = point(0);
+        for (let k = 1; k < last; k++) {
+          if (rows[k] !== rows[k - 1] || rows[k] !== rows[k + 1]) points += point(k);
+        }
+        points += point(last);
+        if (points !== drawn[i]) lines[i].setAttribute("points", drawn[i] = points);
         const m = metrics(time, y), u = out.unit ? " " + out.unit : "";
-        items.push(spec.curves[i].label + ": " + (!Number.isFinite(m.final)
+        const s = spec.curves[i].label + ": " + (!Number.isFinite(m.final)
           ? "no result (the numbers overflowed or the integration did not finish)"
           : m.settled
           ? `steady state ${fmt(m.final)}${u}, rise time ${fmt(m.rise_time)} s, ` +
             `settling time (2 %) ${fmt(m.settling_time)} s, overshoot ${fmt(m.overshoot)} %`
           : `not settled within t_final (integrating or undamped): ` +
-            `t_final = ${fmt(tf)} s, last sample ${fmt(m.final)}${u}, peak ${fmt(m.peak)}${u}`));
-      });
-      items.forEach((s, i) => {
-        const li = text.children[i] || text.appendChild(el(doc, "li"));
-        if (li.textContent !== s) li.textContent = s;
+            `t_final = ${fmt(tf)} s, last sample ${fmt(m.final)}${u}, peak ${fmt(m.peak)}${u}`);
+        if (items[i].data !== s) items[i].data = s;
       });
     }
 
@@ -510,6 +640,7 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
         inputs[i].value = toPosition(s, s.default);
         show(i);
       });
+      axis = null;  // the initial range, whatever the moves before
       update();
     }
 

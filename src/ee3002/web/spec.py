@@ -41,6 +41,8 @@ class _Printer(JavascriptCodePrinter):
             raise ValueError(f"symbol {expr} has no JavaScript name")
         return self._names[expr]
 
+    _print_Dummy = _print_Symbol
+
 
 def _html_label(symbol, unit):
     text = html_symbol(symbol)
@@ -109,8 +111,50 @@ def _linear_numerics(model, output, input):
     return {"allow_zero": allow_zero, "variants": variants, "select": select}
 
 
+def _split_constants(exprs, states):
+    """`exprs` with their state-free parts replaced by symbols ``c_k``.
+
+    The parts made of parameters and inputs alone are then computed once per
+    response instead of at every right-hand-side evaluation (the integrator
+    makes 10^4 to 10^6 of them).
+
+    Returns
+    -------
+    (list, dict)
+        The rewritten expressions and ``{symbol: state-free expression}`` in
+        order of appearance.
+    """
+    states = set(states)
+    constants = {}
+
+    def constant(e):
+        if e.is_Number or e.is_Symbol or not isinstance(e, sp.Expr):
+            return e
+        if e not in constants:
+            constants[e] = sp.Dummy(f"c{len(constants)}")
+        return constants[e]
+
+    def walk(e):
+        if not e.free_symbols & states:
+            return constant(e)
+        if e.is_Add or e.is_Mul:
+            free = [a for a in e.args if not a.free_symbols & states]
+            rest = [walk(a) for a in e.args if a.free_symbols & states]
+            return e.func(*([constant(e.func(*free))] if free else []), *rest)
+        return e.func(*map(walk, e.args)) if e.args else e
+
+    rewritten = [walk(e) for e in exprs]
+    return rewritten, {c: e for e, c in constants.items()}
+
+
 def _nonlinear_numerics(model, output, input):
-    """Code for ``x' = f(x, u, p)``, ``y = g(x, u, p)`` and the starting point."""
+    """Code for ``x' = f(x, u, p)``, ``y = g(x, u, p)`` and the starting point.
+
+    ``constants`` is the body of ``function (u, p)`` returning the array
+    ``c`` of the right-hand side's state-free parts; ``rhs`` the body of
+    ``function (x, c, out, o)`` storing ``x'`` in ``out[o]``, ``out[o + 1]``,
+    ... (no array per evaluation); ``output`` and ``initial`` return values.
+    """
     form = model.nonlinear_form
     if any(form.rhs.has(r) for r in form.input_rates):
         raise NotImplementedError(f"{model.name}: input rates in a nonlinear model")
@@ -118,6 +162,8 @@ def _nonlinear_numerics(model, output, input):
     names.update({x: f"x[{k}]" for k, x in enumerate(form.states)})
     names.update({u: f"u[{k}]" for k, u in enumerate(form.inputs)})
     js = _Printer(names).doprint
+    rhs, constants = _split_constants(list(form.rhs), form.states)
+    js_rhs = _Printer({**names, **{c: f"c[{k}]" for k, c in enumerate(constants)}}).doprint
     op = model.linear.operating_point
     signal_names = model._names
     x0 = [op.get(signal_names.get(sig, ""), 0) for sig in form.state_signals]
@@ -125,7 +171,8 @@ def _nonlinear_numerics(model, output, input):
     return {
         "n_states": len(form.states),
         "input_index": model.inputs.index(input),
-        "rhs": "return [" + ", ".join(js(e) for e in form.rhs) + "];",
+        "constants": "return [" + ", ".join(js(e) for e in constants.values()) + "];",
+        "rhs": "\n".join(f"out[o + {k}] = {js_rhs(e)};" for k, e in enumerate(rhs)),
         "output": f"return {js(form.outputs[model.outputs.index(output)])};",
         "initial": "return [[" + ", ".join(js(sp.sympify(v)) for v in x0) + "], ["
                    + ", ".join(js(sp.sympify(v)) for v in u0) + "]];",
@@ -196,7 +243,7 @@ def explorer_spec(model, output=None, input=None, curves=None, t_final=None, amp
                            "overrides": {n: values[n] for n in changed}})
     sliders = [_slider(c) for c in controls(model, amplitude)]
     return {
-        "version": 1,
+        "version": 2,  # 2: nonlinear "constants", "rhs" writing into an array
         "model": model.name,
         "title": model.title,
         "output": _signal(model, output),
