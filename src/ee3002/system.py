@@ -551,8 +551,11 @@ class Model:
         u = [numbers.get(n, 0.0) for n in self.inputs]
         u[self.inputs.index(input)] += amplitude
         times = np.concatenate([[0.0], timepts]) if timepts[0] > 0 else timepts
-        states, outputs, _ = self._nonlinear_integrator.simulate(
-            x0, u, list(values.values()), times, NONLINEAR_RTOL, NONLINEAR_ATOL)
+        try:
+            states, outputs, _ = self._nonlinear_integrator.simulate(
+                x0, u, list(values.values()), times, NONLINEAR_RTOL, NONLINEAR_ATOL)
+        except RuntimeError as exc:
+            raise RuntimeError(f"{self.name}: {exc}") from None
         skip = len(times) - len(timepts)
         states, y = states[skip:].T, outputs[skip:, self.outputs.index(output)]
         return control.TimeResponseData(
