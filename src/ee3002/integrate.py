@@ -14,8 +14,9 @@ about a microsecond; compiled with numba together with the integrator it
 costs a few tens of nanoseconds.
 
 The right-hand side is printed from the sympy equations into a small module
-together with the integrator's source (numba can cache a function on disk
-only when everything it calls is a global of the same file).  The module is
+together with the integrator's source (numba does not cache on disk a
+function that receives another compiled function as an argument, so the
+integrator calls the right-hand side as a global of its own file).  The module is
 written once under a name that hashes its text, in :func:`cache_dir`, so the
 compilation (a few seconds) happens once per machine and later processes
 load it in a fraction of a second.
