@@ -526,3 +526,17 @@ def test_js_nonlinear_pendulum_is_close_to_python(tmp_path):
         py = np.asarray(case["y"])
         np.testing.assert_allclose(result["y"], py, rtol=1e-8, atol=1e-12 * np.max(np.abs(py)),
                                    err_msg=str(case["params"]))
+
+
+def test_spec_carries_pythons_integrator_tableau():
+    """The page steps with the coefficients python's integrator uses."""
+    from scipy.integrate import DOP853
+
+    tableau = explorer_spec(ee3002.model("pendulum"),
+                            curves={"nonlinear": {"linear": False}})["nonlinear"]["tableau"]
+    assert [len(row) for row in tableau["a"]] == list(range(1, 13))
+    for s, row in enumerate(tableau["a"][:-1], start=1):
+        assert row == DOP853.A[s, :s].tolist()
+    assert tableau["a"][-1] == DOP853.B.tolist()
+    assert tableau["e5"] == DOP853.E5[:12].tolist() and DOP853.E5[12] == 0
+    assert tableau["e3"] == DOP853.E3[:12].tolist() and DOP853.E3[12] == 0

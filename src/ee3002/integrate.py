@@ -37,7 +37,7 @@ import numpy as np
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-__all__ = ["Integrator", "cache_dir", "compile_system"]
+__all__ = ["Integrator", "cache_dir", "compile_system", "dop853_tableau"]
 
 #: Most steps one integration may take (about 0.5 µs each for the pendulum).
 MAX_STEPS = 20_000_000
@@ -208,6 +208,30 @@ def _load(text):
     return module
 
 
+@functools.cache
+def dop853_tableau():
+    """The Dormand–Prince 8(5,3) coefficients, scipy's (``scipy.integrate.DOP853``).
+
+    Returns
+    -------
+    a : numpy.ndarray
+        ``(12, 12)``: row ``s`` combines the stages before stage ``s``.
+    b : numpy.ndarray
+        ``(12,)``: the 8th-order solution.
+    e3, e5 : numpy.ndarray
+        ``(13,)``: the 3rd- and 5th-order error estimates (the last entry,
+        for the derivative at the new state, is 0).
+
+    Both this module and the in-page explorer (:mod:`ee3002.web.spec`) use
+    these, so that python and the page take the same steps.
+    """
+    from scipy.integrate import DOP853
+
+    stages = DOP853.n_stages
+    return tuple(np.ascontiguousarray(m) for m in
+                 (DOP853.A[:stages, :stages], DOP853.B, DOP853.E3, DOP853.E5))
+
+
 class Integrator:
     """A compiled ``x' = f(x, u; p)`` with outputs ``y = h(x, u; p)``.
 
@@ -215,13 +239,7 @@ class Integrator:
     """
 
     def __init__(self, module, n_states, n_outputs):
-        from scipy.integrate import DOP853
-
         self._module, self.n_states, self.n_outputs = module, n_states, n_outputs
-        stages = DOP853.n_stages
-        self._tableau = (np.ascontiguousarray(DOP853.A[:stages, :stages]),
-                         np.ascontiguousarray(DOP853.B), np.ascontiguousarray(DOP853.E3),
-                         np.ascontiguousarray(DOP853.E5))
 
     def simulate(self, x0, u, p, times, rtol, atol):
         """States and outputs at `times`, from `x0` at ``times[0]``.
@@ -260,7 +278,7 @@ class Integrator:
         p = np.array(p, dtype=float).reshape(-1)
         states = np.empty((len(times), self.n_states))
         evaluations = self._module._dop853(x, u, p, times, float(rtol), float(atol),
-                                           *self._tableau, states)
+                                           *dop853_tableau(), states)
         if evaluations < 0:
             raise RuntimeError(f"integration failed after {-evaluations} evaluations: "
                                "the solution left the finite numbers or needed more than "

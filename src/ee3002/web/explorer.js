@@ -158,36 +158,11 @@
   }
 
   // Dormand-Prince 8(5,3) (Hairer, Norsett and Wanner, Solving Ordinary
-  // Differential Equations I, II.10), the tableau of scipy.integrate.DOP853
-  // that python's Model.step uses too (ee3002.integrate).  DOP_A[s - 1]
-  // combines the stages before stage s; its last row is the 8th-order
-  // solution.  DOP_E5 and DOP_E3 give the 5th- and 3rd-order error estimates.
-  const DOP_A = [
-    [0.05260015195876773],
-    [0.0197250569845379, 0.0591751709536137],
-    [0.02958758547680685, 0, 0.08876275643042054],
-    [0.2413651341592667, 0, -0.8845494793282861, 0.924834003261792],
-    [0.037037037037037035, 0, 0, 0.17082860872947386, 0.12546768756682242],
-    [0.037109375, 0, 0, 0.17025221101954405, 0.06021653898045596, -0.017578125],
-    [0.03709200011850479, 0, 0, 0.17038392571223998, 0.10726203044637328, -0.015319437748624402,
-      0.008273789163814023],
-    [0.6241109587160757, 0, 0, -3.3608926294469414, -0.868219346841726, 27.59209969944671,
-      20.154067550477894, -43.48988418106996],
-    [0.47766253643826434, 0, 0, -2.4881146199716677, -0.590290826836843, 21.230051448181193,
-      15.279233632882423, -33.28821096898486, -0.020331201708508627],
-    [-0.9371424300859873, 0, 0, 5.186372428844064, 1.0914373489967295, -8.149787010746927,
-      -18.52006565999696, 22.739487099350505, 2.4936055526796523, -3.0467644718982196],
-    [2.273310147516538, 0, 0, -10.53449546673725, -2.0008720582248625, -17.9589318631188,
-      27.94888452941996, -2.8589982771350235, -8.87285693353063, 12.360567175794303,
-      0.6433927460157636],
-    [0.054293734116568765, 0, 0, 0, 0, 4.450312892752409, 1.8915178993145003, -5.801203960010585,
-      0.3111643669578199, -0.1521609496625161, 0.20136540080403034, 0.04471061572777259]];
-  const DOP_E5 = [0.01312004499419488, 0, 0, 0, 0, -1.2251564463762044, -0.4957589496572502,
-    1.6643771824549864, -0.35032884874997366, 0.3341791187130175, 0.08192320648511571,
-    -0.022355307863886294];
-  const DOP_E3 = [-0.18980075407240762, 0, 0, 0, 0, 4.450312892752409, 1.8915178993145003,
-    -5.801203960010585, -0.4226823213237919, -0.1521609496625161, 0.20136540080403034,
-    0.02265179219836082];
+  // Differential Equations I, II.10).  Its tableau comes with the spec
+  // (spec.nonlinear.tableau), python's own (ee3002.integrate, scipy's
+  // DOP853): a[s - 1] combines the stages before stage s, its last row is
+  // the 8th-order solution; e5 and e3 give the 5th- and 3rd-order error
+  // estimates.
   // Far below what the plot shows (1e-4) and than agreement with python
   // needs (1e-6; python's tolerances: rtol 1e-11, atol 1e-14).
   const RTOL = 1e-9, ATOL = 1e-12;
@@ -197,11 +172,11 @@
    * k holds 13 stages of n derivatives, k[0..n) = rhs(x) on entry; the
    * function writes the stages and the new state xn and returns the error
    * norm (scipy's: the 5th-order estimate damped by the 3rd-order one). */
-  function stepSource(n) {
+  function stepSource(n, tableau) {
     const sum = (coefs, m) => coefs.map((a, j) => (a ? `${a} * k[${j * n + m}]` : ""))
       .filter(Boolean).join(" + ");
     let src = "";
-    DOP_A.forEach((row, i) => {
+    tableau.a.forEach((row, i) => {
       const s = i + 1, into = s < 12 ? "stage" : "xn";
       for (let m = 0; m < n; m++) src += `${into}[${m}] = x[${m}] + h * (${sum(row, m)});\n`;
       src += `rhs(${into}, c, k, ${s * n});\n`;  // stage 12 is rhs(xn), the next step's first
@@ -209,7 +184,7 @@
     src += "let e5 = 0, e3 = 0, scale, d5, d3;\n";
     for (let m = 0; m < n; m++) {
       src += `scale = ${ATOL} + ${RTOL} * Math.max(Math.abs(x[${m}]), Math.abs(xn[${m}]));\n` +
-        `d5 = (${sum(DOP_E5, m)}) / scale;\nd3 = (${sum(DOP_E3, m)}) / scale;\n` +
+        `d5 = (${sum(tableau.e5, m)}) / scale;\nd3 = (${sum(tableau.e3, m)}) / scale;\n` +
         "e5 += d5 * d5;\ne3 += d3 * d3;\n";
     }
     return src + `return e5 === 0 && e3 === 0 ? 0 : h * e5 / Math.sqrt((e5 + 0.01 * e3) * ${n});`;
@@ -263,7 +238,7 @@
         constants: nl && new Function("u", "p", nl.constants),
         rhs: nl && new Function("x", "c", "out", "o", nl.rhs),
         // one per spec, so that its calls of rhs stay monomorphic (inlined)
-        step: nl && new Function("rhs", "c", "x", "xn", "stage", "k", "h", stepSource(nl.n_states)),
+        step: nl && new Function("rhs", "c", "x", "xn", "stage", "k", "h", stepSource(nl.n_states, nl.tableau)),
         output: nl && new Function("x", "u", "p", nl.output),
         initial: nl && new Function("p", nl.initial),
         time: timeGrid(spec.t_final, spec.n_points),

@@ -154,7 +154,13 @@ def _nonlinear_numerics(model, output, input):
     ``c`` of the right-hand side's state-free parts; ``rhs`` the body of
     ``function (x, c, out, o)`` storing ``x'`` in ``out[o]``, ``out[o + 1]``,
     ... (no array per evaluation); ``output`` and ``initial`` return values.
+    ``tableau`` is the integrator's, python's own
+    (:func:`ee3002.integrate.dop853_tableau`): ``a[s - 1]`` combines the
+    stages before stage ``s`` (the last row, the 8th-order solution), ``e5``
+    and ``e3`` the error estimates.
     """
+    from ee3002.integrate import dop853_tableau
+
     form = model.nonlinear_form
     if any(form.rhs.has(r) for r in form.input_rates):
         raise NotImplementedError(f"{model.name}: input rates in a nonlinear model")
@@ -168,7 +174,11 @@ def _nonlinear_numerics(model, output, input):
     signal_names = model._names
     x0 = [op.get(signal_names.get(sig, ""), 0) for sig in form.state_signals]
     u0 = [op.get(n, 0) for n in model.inputs]
+    a, b, e3, e5 = dop853_tableau()
+    stages = len(b)
     return {
+        "tableau": {"a": [a[s, :s].tolist() for s in range(1, stages)] + [b.tolist()],
+                    "e5": e5[:stages].tolist(), "e3": e3[:stages].tolist()},
         "n_states": len(form.states),
         "input_index": model.inputs.index(input),
         "constants": "return [" + ", ".join(js(e) for e in constants.values()) + "];",
@@ -243,7 +253,7 @@ def explorer_spec(model, output=None, input=None, curves=None, t_final=None, amp
                            "overrides": {n: values[n] for n in changed}})
     sliders = [_slider(c) for c in controls(model, amplitude)]
     return {
-        "version": 2,  # 2: nonlinear "constants", "rhs" writing into an array
+        "version": 3,  # 2: nonlinear "constants", "rhs" into an array; 3: its "tableau"
         "model": model.name,
         "title": model.title,
         "output": _signal(model, output),
