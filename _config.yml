@@ -33,6 +33,7 @@ parse:
     - deflist
 
 html:
+  favicon: book/_static/favicon.svg   # a site icon (no favicon.ico 404 on every page)
   use_download_button: true    # the .ipynb of every notebook page
   use_repository_button: false
   use_issues_button: false
@@ -59,7 +60,10 @@ sphinx:
     ee3002_book: book/_ext
   config:
     html_static_path: ["book/_static"]
-    # MathJax is served by the site itself (installed from npm by ./dev).
+    # Template overrides: lighter <head> scripts, an accessible search button.
+    templates_path: ["book/_templates"]
+    # Maths is typeset at build time by MathJax in node (book/_ext/ee3002_book.py),
+    # which also removes this script tag; MathJax's fonts are served from _static.
     mathjax_path: mathjax/tex-chtml.js
     # No widget JavaScript from a CDN: explorers carry their own in-page
     # runtime in their text/html output, which the book prefers over the

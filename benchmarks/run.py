@@ -6,8 +6,9 @@
 Parts, in the order they run: ``derive`` (first derivation, cold
 processes), ``kernel`` (JupyterLab slider updates), ``book`` (clean build
 and cached rebuild in a copy of the working tree), ``inpage`` (in-page
-explorer updates in Chromium) and ``weight`` (page weight in Chromium).
-``inpage`` and ``weight`` measure the book that ``book`` just built, or
+explorer updates in Chromium), ``weight`` (page weight in Chromium) and
+``lighthouse`` (Lighthouse mobile scores, median of three runs per page,
+served compressed).  ``inpage``, ``weight`` and ``lighthouse`` measure the book that ``book`` just built, or
 else an existing build (the copy's, then the repository's ``_build/html``;
 ``--site`` names another).  A full run writes ``benchmarks/results.md``
 (``--output`` elsewhere); with ``--only`` the table is only printed unless
@@ -30,13 +31,14 @@ sys.path.insert(0, str(HERE))
 
 import machine
 
-PARTS = ("derive", "kernel", "book", "inpage", "weight")
+PARTS = ("derive", "kernel", "book", "inpage", "weight", "lighthouse")
 TITLES = {
     "1": "Kernel-side slider update (JupyterLab)",
     "2": "In-page explorer update (static book, headless Chromium)",
     "3": "First derivation (cold processes)",
     "4": "Book build",
     "5": "Page weight",
+    "6": "Lighthouse on a phone (served compressed)",
 }
 
 
@@ -66,6 +68,10 @@ def run_part(name, args):
         import weight
 
         return weight.run(site=args.site, log=_log), []
+    if name == "lighthouse":
+        import lighthouse
+
+        return lighthouse.run(site=args.site, log=_log)
     raise ValueError(f"unknown part {name!r}; valid parts: {', '.join(PARTS)}")
 
 
@@ -110,7 +116,11 @@ def _what(section):
     import book
 
     module = {"1": kernel, "2": inpage, "3": derive, "4": book}.get(section)
-    if module is None:
+    if section == "6":
+        import lighthouse
+
+        module = lighthouse
+    elif module is None:
         import weight
 
         module = weight

@@ -1,10 +1,20 @@
-"""Animations: self-contained HTML players with the requested frames."""
+"""Animations: light SVG players driven by the computed trajectory.
 
+The embedded trajectory is checked against independent integrations of
+the lecture's equations; the player's markup against what a screen reader
+and a keyboard need (a titled image, a caption in words, a labelled
+slider, a button).
+"""
+
+import json
+import math
 import re
+from html.parser import HTMLParser
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
 
 import ee3002
 from ee3002 import animation
@@ -13,8 +23,34 @@ PENDULUM = ee3002.model("pendulum")
 CAR = ee3002.model("quarter_car")
 
 
-def frame_count(html):
-    return len(re.findall(r"frames\[\d+\] = \"data:image/png;base64,", html))
+class Markup(HTMLParser):
+    """Tags with their attributes, and the text of the figure caption."""
+
+    def __init__(self, html):
+        super().__init__()
+        self.tags, self.caption, self._in_caption, self.data = [], "", False, None
+        self._json = False
+        self.feed(html)
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        self.tags.append((tag, attrs))
+        self._in_caption = self._in_caption or tag == "figcaption"
+        self._json = tag == "script" and attrs.get("type") == "application/json"
+
+    def handle_endtag(self, tag):
+        if tag == "figcaption":
+            self._in_caption = False
+        self._json = False
+
+    def handle_data(self, data):
+        if self._in_caption:
+            self.caption += data
+        if self._json:
+            self.data = json.loads(data)
+
+    def find(self, tag, **attrs):
+        return [a for t, a in self.tags if t == tag and all(a.get(k) == v for k, v in attrs.items())]
 
 
 @pytest.fixture(autouse=True)
@@ -24,28 +60,107 @@ def no_pyplot_figures():
     assert plt.get_fignums() == []
 
 
-def test_pendulum_animation_default_is_small_and_offline():
-    html = animation.pendulum_animation(PENDULUM, amplitude=1.0).data
-    assert frame_count(html) == 60
+def check_player(html, frames):
+    """The accessible structure every player has; returns its Markup."""
+    markup = Markup(html)
+    (figure,) = markup.find("figure")
+    ident = figure["id"]
+    (svg,) = markup.find("svg")
+    assert svg["role"] == "img"
+    assert svg["aria-describedby"] == f"{ident}-caption"
+    assert markup.find("title", id=svg["aria-labelledby"])
+    assert markup.find("figcaption", id=f"{ident}-caption")
+    (button,) = markup.find("button")
+    assert button["type"] == "button"
+    (slider,) = markup.find("input", type="range")
+    assert (slider["min"], slider["max"], slider["step"]) == ("0", str(frames - 1), "1")
+    # the slider sits inside its <label>: the label's text names it
+    names = [t for t, _ in markup.tags]
+    assert names.index("label") < names.index("input")
     assert not re.search(r"https?://", html)
-    assert len(html) < 1_000_000
-    assert "fa fa-" not in html            # icons replaced, no icon font needed
+    assert "<img" not in html and "base64" not in html
+    return markup
+
+
+def pendulum_reference(t, amplitude, m=1.0, l=1.0, g=9.81, linear=False):
+    """The slide's equation m l^2 theta'' = Tc - m g l sin(theta), typed in
+    independently and integrated by scipy."""
+    def rhs(_, state):
+        theta, omega = state
+        restoring = theta if linear else math.sin(theta)
+        return [omega, (amplitude - m * g * l * restoring) / (m * l * l)]
+    return solve_ivp(rhs, (0.0, t[-1]), [0.0, 0.0], t_eval=t, method="DOP853", rtol=1e-10,
+                     atol=1e-12).y[0]
 
 
 @pytest.mark.parametrize("linear", [True, False])
-def test_pendulum_animation_frames(linear):
-    html = animation.pendulum_animation(PENDULUM, amplitude=8.0, linear=linear, frames=7,
+def test_pendulum_animation_follows_the_equation(linear):
+    html = animation.pendulum_animation(PENDULUM, amplitude=8.0, linear=linear, frames=45,
                                         t_final=3.0, l=0.5).data
-    assert frame_count(html) == 7
-    assert not re.search(r"https?://", html)
+    markup = check_player(html, 45)
+    data = markup.data
+    assert data["kind"] == "pendulum" and data["l"] == 0.5
+    t = np.array(data["t"])
+    assert len(t) == 44 * animation.SUBSAMPLES + 1
+    np.testing.assert_allclose(t, np.linspace(0.0, 3.0, len(t)), atol=5e-4)
+    reference = pendulum_reference(np.linspace(0.0, 3.0, len(t)), 8.0, l=0.5, linear=linear)
+    # 4 significant digits in the page
+    np.testing.assert_allclose(data["theta"], reference, rtol=1e-3, atol=1e-4)
+    assert len(html) < 30_000
+
+
+def test_pendulum_caption_states_the_swing():
+    """Linearised, Tc = 8 N·m: theta = (Tc/mgl)(1 - cos(w t)), w = sqrt(g/l):
+    it swings between 0 and 2 Tc/(m g l) = 1.63 rad, first at t = pi/w."""
+    html = animation.pendulum_animation(PENDULUM, amplitude=8.0, linear=True, frames=45,
+                                        t_final=3.0).data
+    caption = Markup(html).caption
+    peak = 2 * 8.0 / 9.81
+    assert f"θ = {peak:.2f} rad" in caption
+    t_peak = math.pi / math.sqrt(9.81)
+    assert abs(float(re.search(r"angle at t = ([0-9.]+) s", caption).group(1)) - t_peak) < 0.04
+    assert "linearised" in caption and "Tc = 8 N·m" in caption
+
+
+def test_pendulum_over_the_top_is_said_in_words():
+    html = animation.pendulum_animation(PENDULUM, amplitude=8.0, frames=45, t_final=3.0).data
+    markup = Markup(html)
+    assert max(markup.data["theta"]) > math.pi
+    assert "over the top" in markup.caption
 
 
 @pytest.mark.parametrize("road", ["step", "bump"])
-def test_quarter_car_animation_frames(road):
+def test_quarter_car_animation_follows_the_response(road):
     html = animation.quarter_car_animation(CAR, road=road, frames=9, b=500.0).data
-    assert frame_count(html) == 9
-    assert not re.search(r"https?://", html)
-    assert len(html) < 500_000
+    markup = check_player(html, 9)
+    data = markup.data
+    t = np.linspace(0.0, 3.0, 8 * animation.SUBSAMPLES + 1)
+    resp = animation.road_response(CAR, road, timepts=t, start=0.25, b=500.0)
+    labels = list(resp.output_labels)
+    for name in ("x", "y"):
+        np.testing.assert_allclose(data[name], resp.outputs[labels.index(name)], rtol=1e-3,
+                                   atol=1e-6)
+    np.testing.assert_allclose(data["r"], np.ravel(resp.inputs), rtol=1e-3, atol=1e-6)
+    # the road profile drawn under the car: r at the sampled times, 4 cm apart
+    road_t = data["road_t0"] + data["road_dt"] * np.arange(len(data["road"]))
+    np.testing.assert_allclose(data["road"], animation.road_input(road, road_t, start=0.25),
+                               rtol=1e-3, atol=1e-6)
+    assert road_t[0] <= -0.8 / animation.ROAD_SPEED and road_t[-1] >= 3.0 + 0.8 / 5.0 - 1e-9
+    assert len(html) < 30_000
+
+
+def test_quarter_car_caption_states_the_peaks():
+    html = animation.quarter_car_animation(CAR, road="bump").data
+    markup = Markup(html)
+    y = np.array(markup.data["y"])
+    assert f"y = {100 * y.max():.1f} cm" in markup.caption
+    assert "10 cm bump 0.2 s long" in markup.caption
+
+
+def test_players_have_distinct_ids():
+    a = Markup(animation.quarter_car_animation(CAR, frames=3).data).find("figure")[0]["id"]
+    b = Markup(animation.quarter_car_animation(CAR, frames=3).data).find("figure")[0]["id"]
+    assert a != b
 
 
 def test_animation_arguments_are_checked():

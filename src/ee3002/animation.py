@@ -1,15 +1,27 @@
-"""Small self-contained animations: the swinging pendulum, the bouncing car.
+"""Light, accessible animations: the swinging pendulum, the bouncing car.
 
 Each function simulates the model and returns an
-:class:`IPython.display.HTML` object holding a JavaScript player made by
-:meth:`matplotlib.animation.Animation.to_jshtml`: the frames are embedded as
-PNG images, so the page needs no network and no kernel.  Figures are small
-(72 dpi) and at most :data:`MAX_FRAMES` frames long, so each animation stays
-well under 1 MB.
+:class:`IPython.display.HTML` object: an inline SVG drawing, the computed
+trajectory as JSON (a few hundred numbers rounded to 4 significant
+digits) and a small script that moves the drawing along it, about 10 kB
+in all.  The page needs no network and no kernel, and the same output
+plays in JupyterLab (trusted output runs its script) and in the static
+book.  The player is accessible: the drawing is an ``img`` with a title,
+the caption states in words what the motion does (computed from the
+trajectory), and the controls are a Play/Pause button and a labelled time
+slider, both usable by keyboard (Space or Enter, arrow keys, Home, End).
+Nothing moves until the reader presses Play.
+
+It replaces matplotlib's ``to_jshtml`` player, whose 45-60 embedded PNG
+frames made the pendulum page 326 kB and whose images and inputs had no
+text alternative or label.
 """
 
 from __future__ import annotations
 
+import hashlib
+import itertools
+import json
 import math
 
 import numpy as np
@@ -22,10 +34,10 @@ STEP_HEIGHT = 0.05
 #: Height [m] and duration [s] of the road bump.
 BUMP_HEIGHT = 0.1
 BUMP_DURATION = 0.2
-#: Upper limit on the number of frames (page size).
+#: Upper limit on the number of frames (positions of the time slider).
 MAX_FRAMES = 60
-#: Resolution of the frames [dots per inch].
-DPI = 72
+#: Trajectory samples per frame; the player interpolates linearly between samples.
+SUBSAMPLES = 4
 #: Driving speed used only to draw the road profile moving under the car [m/s].
 ROAD_SPEED = 5.0
 
@@ -176,59 +188,168 @@ def _check_frames(frames):
     return int(frames)
 
 
-#: Plain-text stand-ins for the player's Font Awesome icons, whose
-#: stylesheet matplotlib loads from a CDN (removed: pages work offline).
-#: Only the triangles of Unicode's Geometric Shapes block, which every
-#: common font has; the buttons keep their titles and ARIA labels.
-_ICONS = {"fa fa-minus": "\u2212", "fa fa-fast-backward": "|\u25c0\u25c0",
-          "fa fa-step-backward": "|\u25c0", "fa fa-play fa-flip-horizontal": "\u25c0",
-          "fa fa-pause": "||", "fa fa-play": "\u25b6", "fa fa-step-forward": "\u25b6|",
-          "fa fa-fast-forward": "\u25b6\u25b6|", "fa fa-plus": "+"}
-#: Colours per frame after quantisation (line drawings need few).
-PALETTE = 64
+#: The player, shared by both animations: reads the figure's JSON, moves
+#: the SVG and keeps the slider, the button and the readout in step.
+_PLAYER_JS = r"""
+(function () {
+  var root = document.getElementById("%(id)s");
+  if (!root || root.dataset.ready) return;
+  root.dataset.ready = "1";
+  var d = JSON.parse(root.querySelector("script[type='application/json']").textContent);
+  var q = function (name) { return root.querySelector("[data-part='" + name + "']"); };
+  var slider = q("time"), button = q("play"), out = q("readout");
+  var n = d.t.length, T = d.t[n - 1], frames = +slider.max;
+  var at = function (a, u) {
+    var i = Math.min(Math.floor(u), n - 2), f = u - i;
+    return a[i] + (a[i + 1] - a[i]) * f;
+  };
+  var num = function (v, digits) { return v.toFixed(digits).replace("-", "\u2212"); };
+  var Y = function (v) { return (d.top - v).toFixed(4); };
+  var pts = function (xy) {
+    return xy.map(function (p) { return p[0].toFixed(4) + "," + Y(p[1]); }).join(" ");
+  };
+  var zigzag = function (x, y0, y1, coils, width, lead) {
+    var p = [[x, y0], [x, y0 + lead]], span = (y1 - y0 - 2 * lead) / (2 * coils);
+    for (var k = 0; k < 2 * coils; k++)
+      p.push([x + (k %% 2 ? -width : width) / 2, y0 + lead + (k + 0.5) * span]);
+    p.push([x, y1 - lead], [x, y1]);
+    return pts(p);
+  };
+  var set = function (name, attrs) {
+    var el = q(name);
+    for (var k in attrs) el.setAttribute(k, attrs[k]);
+  };
+  var draw = {
+    pendulum: function (u) {
+      var th = at(d.theta, u), x = d.l * Math.sin(th), y = -d.l * Math.cos(th);
+      set("rod", {x2: x.toFixed(4), y2: Y(y)});
+      set("bob", {cx: x.toFixed(4), cy: Y(y)});
+      var trace = [], first = Math.max(0, Math.floor(u) - 2 * d.sub);
+      for (var i = first; i <= Math.floor(u); i++)
+        trace.push([d.l * Math.sin(d.theta[i]), -d.l * Math.cos(d.theta[i])]);
+      trace.push([x, y]);
+      set("trace", {points: pts(trace)});
+      return "\u03b8 = " + num(th, 2) + " rad";
+    },
+    quarter_car: function (u, time) {
+      var r = at(d.r, u), x = at(d.x, u), y = at(d.y, u);
+      var wheel = d.wheel + x, body = d.body + y, road = [];
+      for (var k = 0; k <= 40; k++) {
+        var s = -0.8 + 0.04 * k, j = (time + s / d.speed - d.road_t0) / d.road_dt;
+        var i = Math.max(0, Math.min(d.road.length - 2, Math.floor(j))), f = Math.max(0, Math.min(1, j - i));
+        road.push([s, d.road[i] + (d.road[i + 1] - d.road[i]) * f]);
+      }
+      set("road", {points: pts(road)});
+      set("ground", {points: pts(road.concat([[0.8, -0.15], [-0.8, -0.15]]))});
+      set("tire", {points: zigzag(0, r, wheel, 3, 0.07, 0.04)});
+      set("wheel", {y: Y(wheel + 0.2)});
+      set("wheel-label", {y: Y(wheel + 0.1)});
+      set("spring", {points: zigzag(-0.15, wheel + 0.2, body, 4, 0.07, 0.05)});
+      var mid = (wheel + 0.2 + body) / 2;
+      set("damper-rod", {y1: Y(body), y2: Y(mid + 0.02)});
+      set("piston", {y1: Y(mid + 0.02), y2: Y(mid + 0.02)});
+      set("cylinder", {points: pts([[0.115, mid + 0.08], [0.115, mid - 0.06], [0.185, mid - 0.06],
+                                    [0.185, mid + 0.08]])});
+      set("damper-foot", {y1: Y(wheel + 0.2), y2: Y(mid - 0.06)});
+      set("body", {y: Y(body + 0.35)});
+      set("body-label", {y: Y(body + 0.175)});
+      return "road r = " + num(100 * r, 1) + " cm, wheel x = " + num(100 * x, 1) +
+        " cm, body y = " + num(100 * y, 1) + " cm";
+    }
+  }[d.kind];
+  var playing = false, start = 0, now = 0;
+  var show = function (time) {
+    now = Math.max(0, Math.min(T, time));
+    var text = "t = " + num(now, 2) + " s, " + draw(now / T * (n - 1), now);
+    out.textContent = text;
+    slider.setAttribute("aria-valuetext", text);
+  };
+  var stop = function () {
+    playing = false;
+    button.textContent = "Play";
+  };
+  var tick = function (stamp) {
+    if (!playing) return;
+    if (!start) start = stamp - 1000 * now;
+    var time = (stamp - start) / 1000;
+    if (time > T) { start = stamp; time = 0; }
+    show(time);
+    slider.value = Math.round(now / T * frames);
+    requestAnimationFrame(tick);
+  };
+  button.addEventListener("click", function () {
+    if (playing) return stop();
+    playing = true;
+    start = 0;
+    if (now >= T) now = 0;
+    button.textContent = "Pause";
+    requestAnimationFrame(tick);
+  });
+  slider.addEventListener("input", function () {
+    stop();
+    show(slider.value / frames * T);
+  });
+  show(0);
+})();
+"""
+
+#: Styles of the player, scoped to its class; colours follow the page's
+#: text colour, so the drawing reads in light and dark themes alike.
+_PLAYER_CSS = """
+.ee3002-anim{margin:0 0 1em;max-width:26rem}
+.ee3002-anim svg{display:block;width:100%;height:auto;color:inherit}
+.ee3002-anim .ee3002-anim-controls{display:flex;flex-wrap:wrap;align-items:center;gap:.25em .75em;margin:.4em 0}
+.ee3002-anim button{min-width:4.5em;min-height:2.75em;padding:.25em .9em;border:1px solid currentColor;border-radius:.3em;background:transparent;color:inherit;font:inherit;cursor:pointer}
+.ee3002-anim button:focus-visible,.ee3002-anim input:focus-visible{outline:3px solid #1a73e8;outline-offset:2px}
+.ee3002-anim label{display:flex;align-items:center;gap:.5em;flex:1 1 12em}
+.ee3002-anim input[type=range]{flex:1;min-width:8em;min-height:2.75em}
+.ee3002-anim output{display:block;font-variant-numeric:tabular-nums;min-height:1.5em}
+.ee3002-anim figcaption{color:inherit;text-align:left;font-size:.95em}
+"""
+
+_COUNTER = itertools.count(1)
 
 
-def _small_png(match):
-    """Re-encode one embedded PNG frame with a palette (about 4x smaller)."""
-    import base64
-    import io
-
-    from PIL import Image
-
-    data = "".join(match.group(1).replace("\\", "").split())
-    image = Image.open(io.BytesIO(base64.b64decode(data))).convert("RGB")
-    buffer = io.BytesIO()
-    image.quantize(colors=PALETTE, method=Image.Quantize.FASTOCTREE).save(buffer,
-                                                                          format="png")
-    return "data:image/png;base64," + base64.b64encode(buffer.getvalue()).decode("ascii")
+def _rounded(values):
+    """Values rounded to 4 significant digits (plain floats, for JSON)."""
+    return [float(f"{v:.4g}") for v in np.asarray(values, dtype=float)]
 
 
-def _offline(html):
-    """The player without network references and with smaller frames."""
-    import re
+def _player(kind, data, svg, title, caption, frames):
+    """The HTML of one player: figure, SVG, controls, caption, data, script."""
+    from html import escape
 
-    html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
-    for icon, text in _ICONS.items():
-        html = html.replace(f'<i class="{icon}"></i>', text)
-    # matplotlib breaks the base64 text into lines ending in a backslash
-    html = re.sub(r"data:image/png;base64,([A-Za-z0-9+/=\\\s]+)", _small_png, html)
-    if re.search(r"https?://", html):
-        raise RuntimeError("the animation player still refers to the network")
-    return html
-
-
-def _to_html(fig, update, frames, interval):
-    """Render `frames` calls of `update` into a self-contained HTML player."""
-    import matplotlib
     from IPython.display import HTML
-    from matplotlib.animation import FuncAnimation
 
-    anim = FuncAnimation(fig, update, frames=frames, interval=interval, blit=False,
-                         repeat=True)
-    with matplotlib.rc_context({"animation.embed_limit": 8.0,
-                                "animation.frame_format": "png"}):
-        html = anim.to_jshtml(fps=1000.0 / interval, default_mode="loop")
-    return HTML(_offline(html))
+    payload = json.dumps(dict(data, kind=kind), separators=(",", ":"))
+    digest = hashlib.sha1(payload.encode()).hexdigest()[:8]
+    ident = f"ee3002-anim-{kind.replace('_', '-')}-{digest}-{next(_COUNTER)}"
+    html = f"""<figure class="ee3002-anim" id="{ident}">
+<style>{_PLAYER_CSS.strip()}</style>
+<svg viewBox="{data['viewbox']}" role="img" aria-labelledby="{ident}-title" aria-describedby="{ident}-caption" fill="none" stroke="currentColor" stroke-linecap="round" stroke-linejoin="round">
+<title id="{ident}-title">{escape(title)}</title>
+{svg}
+</svg>
+<div class="ee3002-anim-controls">
+<button type="button" data-part="play">Play</button>
+<label>time <input type="range" data-part="time" min="0" max="{frames - 1}" step="1" value="0"></label>
+</div>
+<output data-part="readout" aria-live="off"></output>
+<figcaption id="{ident}-caption">{escape(caption)}</figcaption>
+<script type="application/json">{payload}</script>
+<script>{_PLAYER_JS.strip() % {"id": ident}}</script>
+</figure>"""
+    return HTML(html)
+
+
+def _samples(t_final, frames):
+    """Evenly spaced times [s]: SUBSAMPLES per frame, from 0 to `t_final`."""
+    return np.linspace(0.0, t_final, (frames - 1) * SUBSAMPLES + 1)
+
+
+def _peak(time, values):
+    k = int(np.argmax(values))
+    return float(values[k]), float(time[k])
 
 
 def pendulum_animation(model, amplitude=1.0, linear=False, frames=MAX_FRAMES, t_final=None,
@@ -245,7 +366,9 @@ def pendulum_animation(model, amplitude=1.0, linear=False, frames=MAX_FRAMES, t_
         ``False`` (default) integrates the nonlinear equation; ``True``
         animates the linearisation about theta = 0.
     frames : int, optional
-        Number of frames, 2 to 60, spread evenly over the response.
+        Positions of the time slider, 2 to 60, spread evenly over the
+        response; the trajectory is sampled :data:`SUBSAMPLES` times finer
+        and the player interpolates between samples.
     t_final : float, optional
         Duration [s]; defaults to the model's (10 s).
     **params : float
@@ -254,100 +377,54 @@ def pendulum_animation(model, amplitude=1.0, linear=False, frames=MAX_FRAMES, t_
     Returns
     -------
     IPython.display.HTML
-        A JavaScript player with the frames embedded; played at real
-        speed.
+        An SVG player (Play/Pause button, time slider, a caption stating
+        the swing in words); played at real speed, looping.
 
     Raises
     ------
     ValueError
         For another model, a bad parameter or a bad frame count.
     """
-    from matplotlib.figure import Figure
-
     if model.name != "pendulum":
         raise ValueError(f"expected the 'pendulum' model, got {model.name!r}")
     frames = _check_frames(frames)
     values = model.values(**params)
     t_final = float(model.default_timepts(t_final)[-1])
-    fine = 10           # simulated points per frame, for the trace behind the mass
-    timepts = np.linspace(0.0, t_final, (frames - 1) * fine + 1)
+    timepts = _samples(t_final, frames)
     resp = model.step(timepts=timepts, amplitude=amplitude, linear=linear, **params)
-    theta = np.asarray(resp.outputs, dtype=float)
-    length = values["l"]
-    fig = Figure(figsize=(3.2, 3.4), dpi=DPI)
-    ax = fig.add_axes((0.02, 0.02, 0.96, 0.84))
-    ax.set_xlim(-1.2 * length, 1.2 * length)
-    ax.set_ylim(-1.2 * length, 1.2 * length)
-    ax.set_aspect("equal")
-    ax.set_axis_off()
-    ax.plot([-0.3 * length, 0.3 * length], [0, 0], color="black", lw=2)
-    ax.plot([0, 0], [0, -1.15 * length], color="0.6", lw=0.8, ls="--")
-    rod, = ax.plot([], [], color="black", lw=2)
-    bob, = ax.plot([], [], "o", color="0.25", ms=12)
-    path, = ax.plot([], [], color="C0", lw=0.8)
-    title = fig.suptitle("", fontsize=10)
+    theta = np.ravel(np.asarray(resp.outputs, dtype=float))
+    length = float(values["l"])
     kind = "linearised" if linear else "nonlinear"
-
-    def update(k):
-        i = k * fine
-        x, y = length * np.sin(theta[i]), -length * np.cos(theta[i])
-        rod.set_data([0, x], [0, y])
-        bob.set_data([x], [y])
-        recent = theta[max(0, i - 2 * fine):i + 1]
-        path.set_data(length * np.sin(recent), -length * np.cos(recent))
-        title.set_text(f"{kind}, Tc = {amplitude:g} N·m\n"
-                       f"t = {timepts[i]:4.1f} s,  θ = {theta[i]:6.2f} rad")
-        return rod, bob, path, title
-
-    interval = 1000.0 * t_final / (frames - 1)
-    return _to_html(fig, update, frames, interval)
-
-
-class _QuarterCarDrawing:
-    """The quarter car drawn once, then moved: road r, wheel x, body y [m]."""
-
-    WHEEL, BODY = 0.35, 0.95      # rest levels of the wheel and body bottoms [m]
-    TIRE = dict(coils=3, width=0.07, lead=0.04)
-    SPRING = dict(coils=4, width=0.07, lead=0.05)
-
-    def __init__(self, ax, spans):
-        from matplotlib.patches import Polygon
-
-        from ee3002.drawings.mechanical import damper, mass, spring
-
-        self.spans = spans
-        ax.set_xlim(-0.8, 0.8)
-        ax.set_ylim(-0.15, 1.55)
-        ax.set_aspect("equal")
-        ax.set_axis_off()
-        self.road_fill = ax.add_patch(Polygon(np.zeros((3, 2)), closed=True, color="0.85",
-                                              lw=0))
-        self.road, = ax.plot([], [], color="black", lw=1.5)
-        self.tire = spring(ax, (0, 0), (0, self.WHEEL), **self.TIRE)
-        self.wheel = mass(ax, -0.3, self.WHEEL, 0.6, 0.2, "wheel", fontsize=8)
-        self.spring = spring(ax, (-0.15, self.WHEEL + 0.2), (-0.15, self.BODY), **self.SPRING)
-        self.damper = damper(ax, (0.15, self.WHEEL + 0.2), (0.15, self.BODY), width=0.07)
-        self.body = mass(ax, -0.45, self.BODY, 0.9, 0.35, "body", fontsize=8)
-        for level in (self.BODY, self.WHEEL):
-            ax.plot([0.55, 0.75], [level, level], color="0.35", lw=1.0, ls="--")
-
-    def update(self, r, x, y, profile):
-        from ee3002.drawings.mechanical import damper_points, spring_points
-
-        wheel, body = self.WHEEL + x, self.BODY + y
-        self.road.set_data(self.spans, profile)
-        self.road_fill.set_xy(np.column_stack((
-            np.concatenate((self.spans, [self.spans[-1], self.spans[0]])),
-            np.concatenate((profile, [-0.15, -0.15])))))
-        self.tire.set_data(*spring_points((0, r), (0, wheel), **self.TIRE).T)
-        for (box, text), bottom, height in ((self.wheel, wheel, 0.2), (self.body, body, 0.35)):
-            box.set_y(bottom)
-            text.set_y(bottom + height / 2)
-        self.spring.set_data(*spring_points((-0.15, wheel + 0.2), (-0.15, body),
-                                            **self.SPRING).T)
-        for line, pts in zip(self.damper, damper_points((0.15, wheel + 0.2), (0.15, body),
-                                                        width=0.07)):
-            line.set_data(*pts.T)
+    top, width = 1.2 * length, 2.4 * length
+    stroke = width / 120
+    data = dict(t=_rounded(timepts), theta=_rounded(theta), l=length, sub=SUBSAMPLES, top=top,
+                viewbox=f"{-top:.4g} 0 {width:.4g} {width:.4g}")
+    svg = (f'<g stroke-width="{stroke:.4g}">'
+           f'<line x1="{-0.3 * length:.4g}" y1="{top:.4g}" x2="{0.3 * length:.4g}" y2="{top:.4g}"'
+           f' stroke-width="{2 * stroke:.4g}"/>'
+           f'<line x1="0" y1="{top:.4g}" x2="0" y2="{top + 1.15 * length:.4g}" opacity="0.5"'
+           f' stroke-dasharray="{3 * stroke:.4g} {3 * stroke:.4g}"/>'
+           f'<polyline data-part="trace" stroke="#1f77b4" points=""/>'
+           f'<line data-part="rod" x1="0" y1="{top:.4g}" x2="0" y2="{top + length:.4g}"'
+           f' stroke-width="{2 * stroke:.4g}"/>'
+           f'<circle data-part="bob" cx="0" cy="{top + length:.4g}" r="{0.07 * length:.4g}"'
+           f' fill="currentColor"/></g>')
+    high, t_high = _peak(timepts, theta)
+    low = float(theta.min())
+    title = f"Pendulum, {kind} model, after a torque step Tc = {amplitude:g} N·m"
+    setting = (f"The pendulum ({kind} model; m = {values['m']:g} kg, l = {length:g} m, "
+               f"g = {values['g']:g} m/s²) starts at rest hanging straight down; a torque "
+               f"Tc = {amplitude:g} N·m is applied at t = 0. ")
+    if max(abs(high), abs(low)) > math.pi:
+        motion = (f"It swings over the top and keeps turning: θ reaches {high:.1f} rad "
+                  f"({high / (2 * math.pi):.1f} turns) by t = {t_high:.2f} s. ")
+    else:
+        motion = (f"It swings between θ = {low:.2f} rad and θ = {high:.2f} rad "
+                  f"({math.degrees(high):.0f}°), first reaching the largest angle at "
+                  f"t = {t_high:.2f} s. ")
+    caption = (setting + motion + f"The clip lasts {t_final:g} s; Play runs it at real speed, "
+               "the time slider steps through it.")
+    return _player("pendulum", data, svg, title, caption, frames)
 
 
 def quarter_car_animation(model, road="step", frames=MAX_FRAMES, t_final=None, **params):
@@ -365,7 +442,8 @@ def quarter_car_animation(model, road="step", frames=MAX_FRAMES, t_final=None, *
     road : {"step", "bump"}, optional
         A 0.05 m step or a 0.1 m, 0.2 s raised-cosine bump.
     frames : int, optional
-        Number of frames, 2 to 60.
+        Positions of the time slider, 2 to 60; the trajectory is sampled
+        :data:`SUBSAMPLES` times finer.
     t_final : float, optional
         Duration [s]; defaults to the model's (3 s).
     **params : float
@@ -374,42 +452,64 @@ def quarter_car_animation(model, road="step", frames=MAX_FRAMES, t_final=None, *
     Returns
     -------
     IPython.display.HTML
-        A JavaScript player with the frames embedded; played at real
-        speed, with r, x and y printed above the car.
+        An SVG player (Play/Pause button, time slider, readout of r, x and
+        y, a caption stating the motion in words); played at real speed.
 
     Raises
     ------
     ValueError
         For another model, a bad road kind, parameter or frame count.
     """
-    from matplotlib.figure import Figure
-
     if model.name != "quarter_car":
         raise ValueError(f"expected the 'quarter_car' model, got {model.name!r}")
     frames = _check_frames(frames)
     t_final = float(model.default_timepts(t_final)[-1])
     start = 0.25
-    fine = 10
-    timepts = np.linspace(0.0, t_final, (frames - 1) * fine + 1)
+    timepts = _samples(t_final, frames)
     resp = road_response(model, road, timepts=timepts, start=start, **params)
     r = np.ravel(resp.inputs)
     outputs = {name: np.asarray(resp.outputs[k]) for k, name in enumerate(resp.output_labels)}
     y, x = outputs["y"], outputs["x"]
-    spans = np.linspace(-0.8, 0.8, 161)
-
-    fig = Figure(figsize=(3.4, 3.4), dpi=DPI)
-    car_ax = fig.add_axes((0.0, 0.0, 1.0, 0.82))
-    title = fig.suptitle("", fontsize=9, linespacing=1.4)
-    drawing = _QuarterCarDrawing(car_ax, spans)
-
-    def update(k):
-        i = k * fine
-        profile = road_input(road, timepts[i] + spans / ROAD_SPEED, start=start)
-        drawing.update(r[i], x[i], y[i], profile)
-        title.set_text(f"road {road}, t = {timepts[i]:4.2f} s\n"
-                       f"r = {100 * r[i]:5.1f} cm, x = {100 * x[i]:5.1f} cm, "
-                       f"y = {100 * y[i]:5.1f} cm")
-        return ()
-
-    interval = 1000.0 * t_final / (frames - 1)
-    return _to_html(fig, update, frames, interval)
+    # the road under the drawing (-0.8 m to 0.8 m) at ROAD_SPEED, in 4 cm steps
+    ahead = 0.8 / ROAD_SPEED
+    road_dt = 0.04 / ROAD_SPEED
+    road_t = np.arange(-ahead, t_final + ahead + road_dt, road_dt)
+    profile = road_input(road, road_t, start=start)
+    wheel, body, top = 0.35, 0.95, 1.55
+    data = dict(t=_rounded(timepts), r=_rounded(r), x=_rounded(x), y=_rounded(y),
+                road=_rounded(profile), road_t0=float(f"{road_t[0]:.6g}"),
+                road_dt=road_dt, speed=ROAD_SPEED, wheel=wheel, body=body, top=top,
+                viewbox="-0.8 0 1.6 1.7")
+    Y = lambda v: f"{top - v:.4g}"  # noqa: E731
+    svg = ('<g stroke-width="0.012">'
+           '<polygon data-part="ground" fill="currentColor" fill-opacity="0.15" stroke="none"'
+           ' points=""/><polyline data-part="road" stroke-width="0.015" points=""/>'
+           '<polyline data-part="tire" points=""/>'
+           f'<rect data-part="wheel" x="-0.3" y="{Y(wheel + 0.2)}" width="0.6" height="0.2"'
+           ' fill="currentColor" fill-opacity="0.12"/>'
+           '<polyline data-part="spring" points=""/>'
+           '<line data-part="damper-foot" x1="0.15" x2="0.15" y1="0" y2="0"/>'
+           '<polyline data-part="cylinder" points=""/>'
+           '<line data-part="piston" x1="0.125" x2="0.175" y1="0" y2="0"/>'
+           '<line data-part="damper-rod" x1="0.15" x2="0.15" y1="0" y2="0"/>'
+           f'<rect data-part="body" x="-0.45" y="{Y(body + 0.35)}" width="0.9" height="0.35"'
+           ' fill="currentColor" fill-opacity="0.12"/>'
+           f'<line x1="0.55" x2="0.75" y1="{Y(body)}" y2="{Y(body)}" opacity="0.6"'
+           ' stroke-dasharray="0.02 0.02"/>'
+           f'<line x1="0.55" x2="0.75" y1="{Y(wheel)}" y2="{Y(wheel)}" opacity="0.6"'
+           ' stroke-dasharray="0.02 0.02"/></g>'
+           '<g fill="currentColor" stroke="none" font-size="0.07" text-anchor="middle"'
+           ' dominant-baseline="central">'
+           f'<text data-part="wheel-label" x="0" y="{Y(wheel + 0.1)}">wheel</text>'
+           f'<text data-part="body-label" x="0" y="{Y(body + 0.175)}">body</text></g>')
+    x_peak, t_x = _peak(timepts, x)
+    y_peak, t_y = _peak(timepts, y)
+    size = {"step": f"a {100 * STEP_HEIGHT:g} cm step", "bump":
+            f"a {100 * BUMP_HEIGHT:g} cm bump {BUMP_DURATION:g} s long"}[road]
+    title = f"Quarter car over a road {road}"
+    caption = (f"The quarter car meets {size} at t = {start:g} s: the wheel rises to "
+               f"x = {100 * x_peak:.1f} cm at t = {t_x:.2f} s, the body to "
+               f"y = {100 * y_peak:.1f} cm at t = {t_y:.2f} s, and at t = {t_final:g} s the "
+               f"body is at y = {100 * y[-1]:.1f} cm (the road at r = {100 * r[-1]:.1f} cm). "
+               f"Drawn to scale; Play runs it at real speed, the time slider steps through it.")
+    return _player("quarter_car", data, svg, title, caption, frames)
