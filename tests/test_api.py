@@ -3,6 +3,7 @@
 import control
 import matplotlib.pyplot as plt
 import numpy as np
+import pytest
 import sympy as sp
 
 import ee3002
@@ -20,23 +21,36 @@ CONTRACT = {
     "dc_motor": (("va",), ("theta", "omega", "ia"), ("Jm", "b", "Kt", "Ke", "Ra", "La")),
     "gear_motor": (("va",), ("theta_load", "omega_load"),
                    ("Jm", "b", "Kt", "Ke", "Ra", "La", "N", "JL", "bL")),
+    # ./dev new-example adds entries above this line
 }
 
 
-def test_models_in_lecture_order():
-    assert ee3002.models() == tuple(CONTRACT)
+def contract(name):
+    """The hand-written contract of model `name`, or a failure saying where to add it."""
+    if name not in CONTRACT:
+        pytest.fail(f"model {name!r} has no API contract: add "
+                    f'"{name}": ((inputs...), (outputs...), (parameters...)) to CONTRACT in '
+                    f"tests/test_api.py")
+    return CONTRACT[name]
 
 
-def test_signals_and_parameters_follow_the_contract():
-    for name, (inputs, outputs, params) in CONTRACT.items():
-        m = ee3002.model(name)
-        assert m.inputs == inputs
-        assert m.outputs[:len(outputs)] == outputs
-        assert tuple(m.parameters) == params
-        for p in m.parameters.values():
-            assert isinstance(p.symbol, sp.Symbol) and p.unit is not None and p.description
-            assert p.bounds[0] <= p.default <= p.bounds[1]
-        assert all(isinstance(eq, sp.Equality) for eq in m.equations)
+def test_every_contract_names_a_catalog_model():
+    stale = [name for name in CONTRACT if name not in ee3002.models()]
+    assert not stale, (f"CONTRACT in tests/test_api.py lists {stale}, which the catalog "
+                       f"(src/ee3002/catalog.py, CATALOG) does not hold: remove them")
+
+
+@pytest.mark.parametrize("name", ee3002.models())
+def test_signals_and_parameters_follow_the_contract(name):
+    inputs, outputs, params = contract(name)
+    m = ee3002.model(name)
+    assert m.inputs == inputs
+    assert m.outputs[:len(outputs)] == outputs
+    assert tuple(m.parameters) == params
+    for p in m.parameters.values():
+        assert isinstance(p.symbol, sp.Symbol) and p.unit is not None and p.description
+        assert p.bounds[0] <= p.default <= p.bounds[1]
+    assert all(isinstance(eq, sp.Equality) for eq in m.equations)
 
 
 def test_lecture_defaults_of_the_pendulum():
@@ -59,18 +73,18 @@ def test_tf_ss_step_types_and_defaults():
     np.testing.assert_array_equal(resp.outputs, m.step(output="y", input="r").outputs)
 
 
-def test_ss_and_tf_agree_on_the_imaginary_axis():
+@pytest.mark.parametrize("name", ee3002.models())
+def test_ss_and_tf_agree_on_the_imaginary_axis(name):
     """Two derivations (state space by solving for the highest derivatives,
     transfer function by Laplace) give the same frequency response."""
-    for name in ee3002.models():
-        m = ee3002.model(name)
-        sys = m.ss()
-        for o in m.outputs:
-            for i in m.inputs:
-                g = m.tf(o, i)
-                h = sys[m.outputs.index(o), m.inputs.index(i)]
-                for w in (0.37, 3.1, 290.0, 4.1e4):
-                    np.testing.assert_allclose(g(1j * w), h(1j * w), rtol=1e-6)
+    m = ee3002.model(name)
+    sys = m.ss()
+    for o in m.outputs:
+        for i in m.inputs:
+            g = m.tf(o, i)
+            h = sys[m.outputs.index(o), m.inputs.index(i)]
+            for w in (0.37, 3.1, 290.0, 4.1e4):
+                np.testing.assert_allclose(g(1j * w), h(1j * w), rtol=1e-6)
 
 
 def test_state_space_symbolic_equals_transfer_function():
@@ -121,32 +135,32 @@ def test_metrics_of_an_integrator_is_not_settled():
     assert step_metrics(t, t)["settled"] is False
 
 
-def test_explorer_slider_per_parameter_and_redraw_in_place():
+@pytest.mark.parametrize("name", ee3002.models())
+def test_explorer_slider_per_parameter_and_redraw_in_place(name):
     from ee3002.explorer import step_explorer
 
     before = plt.get_fignums()
-    for name in ee3002.models():
-        model = ee3002.model(name)
-        ex = step_explorer(model)
-        assert set(ex.sliders) == set(model.parameters) | {"amplitude"}
-        figure, lines = ex.figure, list(ex.lines)
-        matters = model.transfer_function().free_symbols
-        for pname, p in model.parameters.items():
-            slider = ex.sliders[pname]
-            assert p.unit in slider.description
-            assert abs(slider.value - p.default) <= 1e-12 * abs(p.default)
-            for end in (p.bounds[0], p.bounds[1]):
-                image, y_before = ex.image.value, lines[0].get_ydata().copy()
-                slider.value = end
-                y = lines[0].get_ydata()
-                assert np.all(np.isfinite(y))
-                assert ex.figure is figure and ex.lines == lines
-                if p.symbol in matters and end != p.default:
-                    assert not np.array_equal(y, y_before), (name, pname, end)
-                    visible = np.max(np.abs(y - y_before)) > 1e-2 * np.max(np.abs(y_before))
-                    assert ex.image.value != image or not visible, (name, pname, end)
-            ex.reset()
-            assert abs(slider.value - p.default) <= 1e-12 * abs(p.default)
+    model = ee3002.model(name)
+    ex = step_explorer(model)
+    assert set(ex.sliders) == set(model.parameters) | {"amplitude"}
+    figure, lines = ex.figure, list(ex.lines)
+    matters = model.transfer_function().free_symbols
+    for pname, p in model.parameters.items():
+        slider = ex.sliders[pname]
+        assert p.unit in slider.description
+        assert abs(slider.value - p.default) <= 1e-12 * abs(p.default)
+        for end in (p.bounds[0], p.bounds[1]):
+            image, y_before = ex.image.value, lines[0].get_ydata().copy()
+            slider.value = end
+            y = lines[0].get_ydata()
+            assert np.all(np.isfinite(y))
+            assert ex.figure is figure and ex.lines == lines
+            if p.symbol in matters and end != p.default:
+                assert not np.array_equal(y, y_before), (name, pname, end)
+                visible = np.max(np.abs(y - y_before)) > 1e-2 * np.max(np.abs(y_before))
+                assert ex.image.value != image or not visible, (name, pname, end)
+        ex.reset()
+        assert abs(slider.value - p.default) <= 1e-12 * abs(p.default)
     assert plt.get_fignums() == before
 
 

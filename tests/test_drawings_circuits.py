@@ -1,5 +1,7 @@
-"""The circuit schematics: each builds, is labelled with the model's own
-symbols, renders to SVG and PNG, and leaves nothing registered with pyplot."""
+"""The schemdraw drawings (circuit schematics and block diagrams): each
+builds, is labelled with the model's own symbols, renders to SVG and PNG,
+and leaves nothing registered with pyplot.  Which models are drawn so comes
+from the catalog; the labels each must show are written by hand below."""
 
 import dataclasses
 import importlib
@@ -11,7 +13,7 @@ import sympy as sp
 from matplotlib.figure import Figure
 
 import ee3002
-from ee3002 import drawings
+from ee3002 import catalog, drawings
 from ee3002.drawings import circuits
 
 #: Per model: the parameters and signals whose symbols must label the picture,
@@ -23,7 +25,32 @@ EXPECTED = {
     "dc_motor": (["va", "ia", "Ra", "La", "Jm", "b", "theta"],
                  [r"$e = K_{e} \dot{\theta}$", "$T = K_{t} i_{a}$",
                   r"$\omega = \dot{\theta}$"]),
+    # ./dev new-example adds entries above this line
 }
+
+#: The models drawn by schemdraw, from the catalog.
+DRAWN = catalog.drawn_by("circuits") + catalog.drawn_by("blocks")
+
+
+def draw(name, model):
+    """The drawing function of model `name` called on `model`."""
+    module = importlib.import_module(f"ee3002.drawings.{catalog.entry(name).drawing}")
+    return getattr(module, name)(model)
+
+
+def expected(name):
+    """The hand-written labels of `name`'s drawing, or a failure saying where to add them."""
+    if name not in EXPECTED:
+        pytest.fail(f"the drawing of model {name!r} has no expected labels: add "
+                    f'"{name}": ([parameter and signal names], [other texts]) to EXPECTED '
+                    f"in tests/test_drawings_circuits.py")
+    return EXPECTED[name]
+
+
+def test_every_expected_drawing_is_in_the_catalog():
+    stale = [name for name in EXPECTED if name not in DRAWN]
+    assert not stale, (f"EXPECTED in tests/test_drawings_circuits.py lists {stale}, which the "
+                       f"catalog (src/ee3002/catalog.py) does not draw with schemdraw")
 
 
 def label_of(model, name):
@@ -39,13 +66,13 @@ def no_pyplot_figures():
     assert plt.get_fignums() == before == []
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
+@pytest.mark.parametrize("name", DRAWN)
 def test_schematic_is_labelled_with_the_models_symbols(name):
     model = ee3002.model(name)
-    fig = getattr(circuits, name)(model)
+    fig = draw(name, model)
     assert isinstance(fig, Figure)
     texts = circuits.labels(fig)
-    names, extra = EXPECTED[name]
+    names, extra = expected(name)
     for n in names:
         assert any(label_of(model, n) in text for text in texts), (n, texts)
     for text in extra:
@@ -60,15 +87,15 @@ def test_expected_labels_are_the_lecture_symbols():
     assert label_of(ee3002.model("dc_motor"), "Jm") == "$J_{m}$"
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
+@pytest.mark.parametrize("name", DRAWN)
 def test_sketch_dispatches_to_the_schematic(name):
     model = ee3002.model(name)
     assert circuits.labels(drawings.sketch(model)) == \
-        circuits.labels(getattr(circuits, name)(model))
+        circuits.labels(draw(name, model))
     assert circuits.labels(drawings.sketch(name)) == circuits.labels(drawings.sketch(model))
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
+@pytest.mark.parametrize("name", DRAWN)
 def test_schematic_renders_to_svg_and_png(name):
     fig = drawings.sketch(name)
     svg = io.BytesIO()
@@ -98,11 +125,11 @@ def test_labels_follow_a_renamed_symbol():
     assert "$R_{1}$" not in texts
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
+@pytest.mark.parametrize("name", DRAWN)
 def test_wrong_model_is_refused(name):
     other = ee3002.model("cruise_control")
     with pytest.raises(ValueError, match=name):
-        getattr(circuits, name)(other)
+        draw(name, other)
 
 
 def test_unknown_symbol_names_the_model():

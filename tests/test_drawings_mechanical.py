@@ -12,7 +12,7 @@ import sympy as sp
 from matplotlib.figure import Figure
 
 import ee3002
-from ee3002 import drawings
+from ee3002 import catalog, drawings
 from ee3002.drawings import mechanical
 
 #: Parameters and signals each sketch must show, by name.
@@ -23,7 +23,26 @@ EXPECTED = {
     "satellite": ["I", "d", "Fc", "Md", "theta"],
     "disk_drive": ["I1", "I2", "k", "b", "Mc", "Md", "theta1", "theta2"],
     "gear_motor": ["Jm", "b", "N", "JL", "bL", "theta_motor", "theta_load", "va"],
+    # ./dev new-example adds entries above this line
 }
+
+#: The models drawn by matplotlib sketches, from the catalog.
+DRAWN = catalog.drawn_by("mechanical")
+
+
+def expected(name):
+    """The hand-written labels of `name`'s sketch, or a failure saying where to add them."""
+    if name not in EXPECTED:
+        pytest.fail(f"the sketch of model {name!r} has no expected labels: add "
+                    f'"{name}": [parameter and signal names] to EXPECTED in '
+                    f"tests/test_drawings_mechanical.py")
+    return EXPECTED[name]
+
+
+def test_every_expected_sketch_is_in_the_catalog():
+    stale = [name for name in EXPECTED if name not in DRAWN]
+    assert not stale, (f"EXPECTED in tests/test_drawings_mechanical.py lists {stale}, which "
+                       f"the catalog (src/ee3002/catalog.py) does not draw as a sketch")
 
 
 def math_segments(fig):
@@ -47,7 +66,7 @@ def no_pyplot_figures():
     assert plt.get_fignums() == [], "a sketch registered a figure with pyplot"
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
+@pytest.mark.parametrize("name", DRAWN)
 def test_sketch_is_a_labelled_figure(name):
     model = ee3002.model(name)
     fig = getattr(mechanical, name)(model)
@@ -55,7 +74,7 @@ def test_sketch_is_a_labelled_figure(name):
     assert fig.get_suptitle() == model.title
     assert len(fig.get_label()) > 40          # alt-text description
     segments = math_segments(fig)
-    for item in EXPECTED[name]:
+    for item in expected(name):
         symbol = (model.parameters.get(item) or model.signals[item]).symbol
         tex = ee3002.latex(symbol)
         assert has_symbol(segments, tex), f"{name}: no label {tex!r} in {segments}"
@@ -64,7 +83,7 @@ def test_sketch_is_a_labelled_figure(name):
     assert buffer.getvalue()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
+@pytest.mark.parametrize("name", DRAWN)
 def test_sketch_dispatch(name):
     fig = drawings.sketch(name)
     assert isinstance(fig, Figure)

@@ -12,6 +12,17 @@ import ee3002
 from ee3002 import s
 
 
+@pytest.mark.parametrize("name", ee3002.models())
+def test_every_model_has_a_lecture_formula_test(name):
+    """The references are typed by hand: each model has a ``test_<name>...`` here."""
+    tests = [key for key in globals() if key.startswith("test_")]
+    if not any(key == f"test_{name}" or key.startswith(f"test_{name}_") for key in tests):
+        pytest.fail(f"model {name!r} has no lecture-formula test: add a function "
+                    f"test_{name}() to tests/test_lecture_formulas.py that compares "
+                    f"model.transfer_function(output, input) with the formula the "
+                    f"lecture prints, typed by hand")
+
+
 def same(a, b):
     return sp.simplify(sp.cancel(a - b)) == 0
 
@@ -136,20 +147,20 @@ def test_quarter_car_against_the_slides_laplace_form():
     assert same(car.transfer_function("x", "r"), solution[x] / r)
 
 
-def test_laplace_rule_agrees_with_sympy_laplace_transform():
+@pytest.mark.parametrize("name", ee3002.models())
+def test_laplace_rule_agrees_with_sympy_laplace_transform(name):
     """The zero-initial-condition rule equals sympy's own transform."""
     from ee3002.derive import t
 
-    for name in ee3002.models():
-        model = ee3002.model(name).linear
-        for eq, ours in zip(model.equations, model.laplace_equations()):
-            expr = eq.lhs - eq.rhs
-            theirs = sp.laplace_transform(expr, t, s, noconds=True)
-            at_rest = {f.subs(t, 0): 0 for f in model._all_signals}
-            at_rest.update({sp.Subs(sp.Derivative(f, t), t, 0): 0 for f in model._all_signals})
-            theirs = theirs.subs(at_rest)
-            theirs = theirs.replace(
-                lambda e: isinstance(e, sp.LaplaceTransform),
-                lambda e: sp.Function(e.args[0].func.__name__[0].upper()
-                                      + e.args[0].func.__name__[1:])(s))
-            assert sp.simplify(theirs - (ours.lhs - ours.rhs)) == 0, (name, eq)
+    model = ee3002.model(name).linear
+    for eq, ours in zip(model.equations, model.laplace_equations()):
+        expr = eq.lhs - eq.rhs
+        theirs = sp.laplace_transform(expr, t, s, noconds=True)
+        at_rest = {f.subs(t, 0): 0 for f in model._all_signals}
+        at_rest.update({sp.Subs(sp.Derivative(f, t), t, 0): 0 for f in model._all_signals})
+        theirs = theirs.subs(at_rest)
+        theirs = theirs.replace(
+            lambda e: isinstance(e, sp.LaplaceTransform),
+            lambda e: sp.Function(e.args[0].func.__name__[0].upper()
+                                  + e.args[0].func.__name__[1:])(s))
+        assert sp.simplify(theirs - (ours.lhs - ours.rhs)) == 0, (name, eq)

@@ -7,6 +7,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from ee3002 import catalog
+
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
@@ -20,10 +22,65 @@ def toc_files():
 
 
 def test_there_is_one_notebook_per_lecture_example():
-    assert [nb.name for nb in NOTEBOOKS] == [
-        "01-cruise-control.ipynb", "02-quarter-car.ipynb", "03-pendulum.ipynb",
-        "04-satellite.ipynb", "05-disk-drive.ipynb", "06-bridged-tee.ipynb",
-        "07-opamp-circuits.ipynb", "08-dc-motor.ipynb", "09-gear-motor.ipynb"]
+    """The catalog names each model's notebook; no notebook is left out."""
+    stems = [nb.stem for nb in NOTEBOOKS]
+    for stem in catalog.notebooks():
+        assert stem in stems, (f"the catalog (src/ee3002/catalog.py) says notebooks/{stem}.ipynb "
+                               f"teaches a model, but there is no such notebook")
+    for stem in stems:
+        assert stem in catalog.notebooks(), (
+            f"notebooks/{stem}.ipynb teaches no model of the catalog: add its model to "
+            f"CATALOG in src/ee3002/catalog.py (./dev new-example does)")
+    assert sorted(catalog.notebooks()) == list(catalog.notebooks()), \
+        "the catalog's models are not in the order of their notebooks' numbers"
+
+
+@pytest.mark.parametrize("name", catalog.models())
+def test_notebook_uses_its_model(name):
+    stem = catalog.entry(name).notebook
+    text = (ROOT / "notebooks" / f"{stem}.ipynb").read_text()
+    assert f'ee3002.model(\\"{name}\\")' in text, \
+        f"notebooks/{stem}.ipynb never calls ee3002.model(\"{name}\")"
+
+
+def test_toc_lists_the_examples_in_catalog_order():
+    listed = [f.removeprefix("notebooks/") for f in toc_files() if f.startswith("notebooks/")]
+    assert listed == list(catalog.notebooks()), (
+        "_toc.yml's notebooks differ from the catalog's (src/ee3002/catalog.py): "
+        f"{listed} != {list(catalog.notebooks())}")
+
+
+def doc_links(text):
+    return re.findall(r"\{doc\}`(?:[^`<]*<)?\.\./notebooks/([\w-]+)>?`", text)
+
+
+def test_intro_lists_every_example_in_order():
+    text = (ROOT / "book" / "intro.md").read_text()
+    items = re.findall(r"^\d+\. \{doc\}`\.\./notebooks/([\w-]+)`", text, flags=re.M)
+    assert items == list(catalog.notebooks()), (
+        "book/intro.md's numbered list of examples differs from the catalog's notebooks: "
+        f"{items} != {list(catalog.notebooks())}; add or remove the items")
+    numbers = [int(n) for n in re.findall(r"^(\d+)\. \{doc\}`\.\./notebooks/", text, flags=re.M)]
+    assert numbers == list(range(1, len(numbers) + 1)), f"book/intro.md numbers {numbers}"
+
+
+def test_recap_table_has_every_example_in_order():
+    text = (ROOT / "book" / "recap.md").read_text()
+    rows = [line for line in text.splitlines() if line.startswith("| {doc}`../notebooks/")]
+    firsts = list(dict.fromkeys(doc_links(row)[0] for row in rows))
+    assert firsts == list(catalog.notebooks()), (
+        "book/recap.md's table of transfer functions differs from the catalog's notebooks: "
+        f"{firsts} != {list(catalog.notebooks())}; add a row per example")
+
+
+def test_readme_model_table_is_generated_from_the_catalog():
+    from ee3002.scaffold import readme_model_table, readme_table_span
+
+    text = (ROOT / "README.md").read_text()
+    start, end = readme_table_span(text)
+    assert text[start:end] == readme_model_table(), (
+        "README.md's model table is stale: regenerate it with "
+        "`.venv/bin/python -m ee3002.scaffold readme`")
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])

@@ -90,14 +90,36 @@ def gear_motor(p):
                              "omega_load": x[1] / p["N"], "ia": x[2]}), 3
 
 
-HAND = {"cruise_control": cruise, "quarter_car": quarter_car, "pendulum": pendulum_linear,
-        "satellite": satellite, "disk_drive": disk_drive, "bridged_tee": bridged_tee,
-        "opamp_summer": opamp_summer, "opamp_integrator": opamp_integrator,
-        "dc_motor": dc_motor, "gear_motor": gear_motor}
+# ./dev new-example adds hand-written ODEs above this line
+
+
+#: Model name -> its hand-written ODE (above).
+HAND = {
+    "cruise_control": cruise, "quarter_car": quarter_car, "pendulum": pendulum_linear,
+    "satellite": satellite, "disk_drive": disk_drive, "bridged_tee": bridged_tee,
+    "opamp_summer": opamp_summer, "opamp_integrator": opamp_integrator,
+    "dc_motor": dc_motor, "gear_motor": gear_motor,
+    # ./dev new-example adds entries above this line
+}
+
+
+def hand(name):
+    """The hand-written ODE of model `name`, or a failure saying where to add it."""
+    if name not in HAND:
+        pytest.fail(f"model {name!r} has no hand-written ODE: in tests/test_simulation.py "
+                    f"write a function {name}(p) returning (f(x, u), g(x, u), n_states) "
+                    f"from the physics, and add \"{name}\": {name} to HAND")
+    return HAND[name]
+
+
+def test_every_hand_written_ode_names_a_catalog_model():
+    stale = [name for name in HAND if name not in ee3002.models()]
+    assert not stale, (f"HAND in tests/test_simulation.py lists {stale}, which the catalog "
+                       f"(src/ee3002/catalog.py, CATALOG) does not hold: remove them")
 
 
 def hand_step(name, output, input, amplitude, timepts, params):
-    f, g, n = HAND[name](params)
+    f, g, n = hand(name)(params)
     model = ee3002.model(name)
     u = {i: (amplitude if i == input else 0.0) for i in model.inputs}
     if n == 0:

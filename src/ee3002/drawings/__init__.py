@@ -1,6 +1,8 @@
 """Pictures of the lecture's systems, drawn by code and labelled with the
-model's own symbols: mechanical sketches (:mod:`.mechanical`, matplotlib)
-and circuit schematics (:mod:`.circuits`, schemdraw).
+model's own symbols: mechanical sketches (:mod:`.mechanical`, matplotlib),
+circuit schematics (:mod:`.circuits`, schemdraw) and block diagrams
+(:mod:`.blocks`, schemdraw).  Which module draws which model is the
+catalog's ``drawing`` column (:data:`ee3002.catalog.CATALOG`).
 """
 
 from __future__ import annotations
@@ -9,19 +11,12 @@ import importlib
 
 __all__ = ["sketch"]
 
-#: Which module draws which model.
-_MODULE = {
-    "cruise_control": "mechanical",
-    "quarter_car": "mechanical",
-    "pendulum": "mechanical",
-    "satellite": "mechanical",
-    "disk_drive": "mechanical",
-    "gear_motor": "mechanical",
-    "bridged_tee": "circuits",
-    "opamp_summer": "circuits",
-    "opamp_integrator": "circuits",
-    "dc_motor": "circuits",
-}
+
+def _module_of(name):
+    """The drawings module that draws model `name`, from the catalog."""
+    from ee3002.catalog import CATALOG
+
+    return {e.name: e.drawing for e in CATALOG}.get(name)
 
 
 def sketch(model):
@@ -46,8 +41,11 @@ def sketch(model):
 
     if isinstance(model, str):
         model = lookup(model)
-    if model.name not in _MODULE:
+    kind = _module_of(model.name)
+    if kind is None:
+        from ee3002.catalog import NAMES
+
         raise ValueError(f"no sketch of model {model.name!r}; sketches exist for: "
-                         + ", ".join(_MODULE))
-    module = importlib.import_module(f"ee3002.drawings.{_MODULE[model.name]}")
+                         + ", ".join(NAMES))
+    module = importlib.import_module(f"ee3002.drawings.{kind}")
     return getattr(module, model.name)(model)

@@ -74,13 +74,18 @@ def _drawing():
     return drawing
 
 
-def render(drawing):
+def render(drawing, alt=None):
     """Render a schemdraw drawing onto a figure not registered with pyplot.
 
     Parameters
     ----------
     drawing : schemdraw.Drawing
         A finished drawing.
+    alt : str, optional
+        A one-sentence description of the picture for readers who cannot
+        see it, kept as the figure's label (``fig.get_label()``), as the
+        mechanical sketches do.  The book's alt text itself is the
+        notebook cell's ``mystnb.image.alt`` metadata.
 
     Returns
     -------
@@ -102,6 +107,8 @@ def render(drawing):
     ax.set_axis_off()
     fig.set_size_inches(INCHES_PER_UNIT * (x1 - x0), INCHES_PER_UNIT * (y1 - y0))
     fig.drawing = drawing
+    if alt:
+        fig.set_label(alt)
     return fig
 
 
