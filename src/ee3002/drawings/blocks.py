@@ -24,7 +24,9 @@ from ee3002.drawings.circuits import _check, _drawing, _label, _math, labels, re
 __all__ = ["block_chain", "labels", "render"]
 
 #: Size of a block [schemdraw units].
-BLOCK_WIDTH, BLOCK_HEIGHT = 2.4, 1.5
+BLOCK_WIDTH, BLOCK_HEIGHT = 3.0, 2.6
+#: Font size of a block's transfer function [pt]; fractions need more than the labels.
+BLOCK_FONTSIZE = 20
 
 
 def block_chain(items):
@@ -55,10 +57,10 @@ def block_chain(items):
     blocks = []
     for k, text in enumerate(items):
         if k % 2 == 0:
-            arrow = dsp.Arrow().right(2.0)
+            arrow = dsp.Arrow().right(3.0)
             arrow.label(text, loc="top")
         else:
-            blocks.append(dsp.Box(w=BLOCK_WIDTH, h=BLOCK_HEIGHT).anchor("W").label(
-                text, loc="center"))
+            blocks.append(dsp.Box(w=BLOCK_WIDTH, h=BLOCK_HEIGHT).anchor("W").drop("E").label(
+                text, loc="center", fontsize=BLOCK_FONTSIZE))
     return blocks
 
