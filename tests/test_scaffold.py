@@ -183,3 +183,19 @@ def test_notebook_template_has_no_outputs():
     nbformat.validate(nbformat.from_dict(notebook))
     assert json.loads(json.dumps(notebook))["cells"][1]["outputs"] == []
     assert all(cell.get("execution_count") is None for cell in notebook["cells"])
+
+
+def test_clear_outputs_keeps_metadata_and_drops_outputs(tmp_path):
+    path = tmp_path / "n.ipynb"
+    cell = {"cell_type": "code", "id": "a", "execution_count": 3, "source": ["1 + 1"],
+            "metadata": {"tags": ["hide-input"]},
+            "outputs": [{"output_type": "execute_result", "execution_count": 3,
+                         "data": {"text/plain": ["2"]}, "metadata": {}}]}
+    path.write_text(json.dumps({"cells": [cell], "nbformat": 4, "nbformat_minor": 5,
+                                "metadata": {"widgets": {"state": {}}}}))
+    assert scaffold.clear_outputs(path) is True
+    stored = json.loads(path.read_text())
+    assert stored["cells"][0]["outputs"] == [] and stored["cells"][0]["execution_count"] is None
+    assert stored["cells"][0]["metadata"] == {"tags": ["hide-input"]}
+    assert "widgets" not in stored["metadata"]
+    assert scaffold.clear_outputs(path) is False

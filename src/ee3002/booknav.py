@@ -8,9 +8,15 @@ rebuilds every page (``jupyter-book build --all``; notebook execution stays
 cached) when it differs; :func:`problems` checks a built site against the
 table of contents (``tests/test_notebooks.py`` runs it).
 
+The execution cache is keyed on a notebook's code only, so a page whose
+notebook is unchanged keeps the outputs of an older ``ee3002``;
+:func:`forget` drops one notebook's cached execution so that the next build
+runs it again (``./dev check NAME`` does, for its example).
+
 Command line: ``python -m ee3002.booknav fingerprint [ROOT]`` prints the
 fingerprint; ``python -m ee3002.booknav check [ROOT]`` prints the problems
-of ``ROOT/_build/html`` and exits 1 if there are any.
+of ``ROOT/_build/html`` and exits 1 if there are any;
+``python -m ee3002.booknav forget NOTEBOOK [ROOT]`` forgets its execution.
 """
 
 from __future__ import annotations
@@ -22,7 +28,7 @@ import re
 import sys
 from pathlib import Path
 
-__all__ = ["toc_files", "page_title", "fingerprint", "problems"]
+__all__ = ["toc_files", "page_title", "fingerprint", "problems", "forget"]
 
 _ITEM = re.compile(r'<li class="toctree-l1[^"]*"><a class="[^"]*reference internal" '
                    r'href="([^"]*)">(.*?)</a>', re.S)
@@ -175,12 +181,55 @@ def problems(root, site=None):
     return found
 
 
+def forget(root, notebook):
+    """Make the next build execute `notebook` again.
+
+    Parameters
+    ----------
+    root : str or pathlib.Path
+        The repository's top directory (the cache is ``_build/.jupyter_cache``).
+    notebook : str or pathlib.Path
+        The notebook, relative to `root` or absolute.
+
+    Returns
+    -------
+    bool
+        Whether a cached execution was dropped.  Either way the notebook's
+        modification time is renewed, so that Sphinx reads it again.
+    """
+    root = Path(root)
+    path = Path(notebook) if Path(notebook).is_absolute() else root / notebook
+    dropped = False
+    cache_dir = root / "_build" / ".jupyter_cache"
+    if cache_dir.exists():
+        import nbformat
+        from jupyter_cache import get_cache
+
+        cache = get_cache(str(cache_dir))
+        try:
+            record = cache.match_cache_notebook(nbformat.read(path, as_version=4))
+        except KeyError:
+            record = None
+        if record is not None:
+            cache.remove_cache(record.pk)
+            dropped = True
+    path.touch()
+    return dropped
+
+
 def main(argv=None):
-    """``python -m ee3002.booknav fingerprint|check [ROOT]``."""
+    """``python -m ee3002.booknav fingerprint|check [ROOT]`` or ``forget NOTEBOOK [ROOT]``."""
     argv = sys.argv[1:] if argv is None else argv
-    if not argv or argv[0] not in ("fingerprint", "check"):
+    if not argv or argv[0] not in ("fingerprint", "check", "forget"):
         print(__doc__.split("\n\n")[-1].strip(), file=sys.stderr)
         return 2
+    if argv[0] == "forget":
+        if len(argv) < 2:
+            print("usage: python -m ee3002.booknav forget NOTEBOOK [ROOT]", file=sys.stderr)
+            return 2
+        dropped = forget(argv[2] if len(argv) > 2 else ".", argv[1])
+        print(f"{argv[1]}: " + ("cached execution dropped" if dropped else "not cached"))
+        return 0
     root = argv[1] if len(argv) > 1 else "."
     if argv[0] == "fingerprint":
         print(fingerprint(root))

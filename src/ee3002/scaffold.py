@@ -40,7 +40,8 @@ import textwrap
 from importlib import resources
 from pathlib import Path
 
-__all__ = ["new_example", "readme_model_table", "update_readme", "KINDS", "MARKERS"]
+__all__ = ["new_example", "readme_model_table", "update_readme", "clear_outputs", "KINDS",
+           "MARKERS"]
 
 #: ``--drawing`` choices and the module of :mod:`ee3002.drawings` each appends to.
 KINDS = {"mechanical": "mechanical", "circuit": "circuits", "block": "blocks"}
@@ -403,9 +404,36 @@ def update_readme(root):
     return new != text
 
 
+def clear_outputs(path):
+    """Store a notebook the house way: no outputs, no execution counts, no widget state.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The ``.ipynb`` file, rewritten in place; cell metadata (tags,
+        captions, alt text) is kept.
+
+    Returns
+    -------
+    bool
+        Whether the file changed.
+    """
+    path = Path(path)
+    text = path.read_text("utf-8")
+    notebook = json.loads(text)
+    for cell in notebook["cells"]:
+        if cell["cell_type"] == "code":
+            cell["outputs"], cell["execution_count"] = [], None
+    notebook.get("metadata", {}).pop("widgets", None)
+    new = json.dumps(notebook, indent=1, ensure_ascii=False) + "\n"
+    if new != text:
+        path.write_text(new, "utf-8")
+    return new != text
+
+
 def main(argv=None):
-    """Command line: ``python -m ee3002.scaffold new NAME [--drawing KIND]``
-    or ``python -m ee3002.scaffold readme``."""
+    """Command line: ``python -m ee3002.scaffold new NAME [--drawing KIND]``,
+    ``python -m ee3002.scaffold readme`` or ``python -m ee3002.scaffold clear NOTEBOOK...``."""
     parser = argparse.ArgumentParser(prog="./dev new-example",
                                      description="Scaffold a new lecture example.")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -418,9 +446,14 @@ def main(argv=None):
     new.add_argument("--root", default=".", help="the repository (default: .)")
     readme = sub.add_parser("readme", help="rewrite the README's model table")
     readme.add_argument("--root", default=".")
+    clear = sub.add_parser("clear", help="strip outputs, execution counts and widget state")
+    clear.add_argument("notebooks", nargs="+")
     args = parser.parse_args(argv)
     try:
-        if args.command == "new":
+        if args.command == "clear":
+            for path in args.notebooks:
+                print(f"{path}: " + ("cleared" if clear_outputs(path) else "already clean"))
+        elif args.command == "new":
             for path in new_example(args.root, args.name, args.drawing, args.number,
                                     args.title):
                 print(path)
