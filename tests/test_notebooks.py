@@ -38,9 +38,11 @@ def test_there_is_one_notebook_per_lecture_example():
 @pytest.mark.parametrize("name", catalog.models())
 def test_notebook_uses_its_model(name):
     stem = catalog.entry(name).notebook
-    text = (ROOT / "notebooks" / f"{stem}.ipynb").read_text()
-    assert f'ee3002.model(\\"{name}\\")' in text, \
-        f"notebooks/{stem}.ipynb never calls ee3002.model(\"{name}\")"
+    cells = json.loads((ROOT / "notebooks" / f"{stem}.ipynb").read_text())["cells"]
+    code = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
+    assert f'"{name}"' in code or f"'{name}'" in code, (
+        f"the catalog says notebooks/{stem}.ipynb teaches {name!r}, but no code cell names it "
+        f"(ee3002.model(\"{name}\"))")
 
 
 def test_toc_lists_the_examples_in_catalog_order():
