@@ -288,7 +288,7 @@ class Explorer:
             result.append(self.model.step(
                 timepts=self.timepts, output=self.output, input=self.input,
                 amplitude=self.sliders["amplitude"].value, linear=linear,
-                **{**values, **params}))
+                stop=None if linear else self.model.explorer_stop, **{**values, **params}))
         return result
 
     def update(self, change=None):
@@ -298,7 +298,8 @@ class Explorer:
         for line, label, resp in zip(self.lines, self.curves, self.responses()):
             y = np.asarray(resp.outputs, dtype=float)
             line.set_ydata(y)
-            lines.append(f"<li>{label}: {describe_metrics(step_metrics(resp.time, y), unit)}</li>")
+            note = resp.note or describe_metrics(step_metrics(resp.time, y), unit)
+            lines.append(f"<li>{label}: {note}</li>")
         self.axes.set_ylim(*self._round_limits())
         self.image.value = self._render()
         self.numbers.value = f"<ul aria-live='polite'>{''.join(lines)}</ul>"

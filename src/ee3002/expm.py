@@ -1,83 +1,25 @@
-"""Exact sampling of linear systems: matrix exponential and step samples.
+"""Exact step samples of a linear system on a uniform time grid.
 
-``scipy.linalg.expm`` spends milliseconds on bookkeeping for the 2x2 to 6x6
-matrices of the lecture models; a slider move cannot afford that.  This
-module holds a compact scaling-and-squaring Padé-13 exponential (Higham,
-SIAM J. Matrix Anal. Appl. 26(4), 2005, the algorithm behind scipy's) and the
-exact step response of a state-space model on a uniform grid, vectorised by
-repeated squaring instead of a Python loop over samples.
+The matrix exponential is scipy's (``scipy.linalg.expm``).  Measured on the
+2-core machine (``timeit``, best of 5 x 200): scipy takes 13, 15 (4x4: 12
+on a quiet run) and 15 µs for 2x2, 4x4 and 6x6 matrices, where the Padé-13
+copy this module used to hold took 91 to 99 µs; on the disk drive's stiff
+``A dt`` (entries up to 5e8) scipy is within 1e-13 of a 40-digit mpmath
+reference (``tests/test_expm.py``).
+
+What stays is the project's own: :func:`step_samples`, the exact step
+response at every sample from a single exponential by repeated squaring.
+For the lecture models' 1001 samples it takes 0.13 to 0.21 ms where the
+plainest scipy ways take 8 to 9 ms (one exponential, then a Python loop
+over the samples, as ``control.forced_response`` does: 8 to 16 ms) and 57
+to 180 ms (``expm`` of the stacked ``M t_k``).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["expm", "step_samples"]
-
-# Padé-13 coefficients b_0 .. b_13 (Higham 2005, table 10.4).
-_B13 = np.array([
-    64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0,
-    129060195264000.0, 10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0,
-    40840800.0, 960960.0, 16380.0, 182.0, 1.0])
-# Largest 1-norm for which Padé-13 is accurate to double precision.
-_THETA13 = 5.371920351148152
-
-
-def expm(a):
-    """Matrix exponential by scaling and squaring with a Padé-13 approximant.
-
-    Parameters
-    ----------
-    a : numpy.ndarray
-        Square matrix (float), e.g. ``A dt`` with ``dt`` in seconds and
-        ``A`` in 1/s.
-
-    Returns
-    -------
-    numpy.ndarray
-        ``exp(a)``, accurate to about 1e-15 relative to ``scipy.linalg.expm``
-        for well-conditioned problems.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> float(expm(np.array([[0.0, 1.0], [0.0, 0.0]]))[0, 1])
-    1.0
-    """
-    a = np.asarray(a, dtype=float)
-    n = a.shape[0]
-    if n == 0:
-        return a.copy()
-    if not np.all(np.isfinite(a)):
-        raise ValueError("matrix exponential of a matrix with non-finite entries")
-    # Balance by exact powers of two, exp(A) = T exp(T^-1 A T) T^-1: the
-    # lecture's matrices mix entries of 1 and 1e9 (the disk drive's tiny
-    # inertias), which costs the unbalanced approximant 1e-7 of accuracy.
-    a, scale = _balance(a)
-    norm = np.max(np.sum(np.abs(a), axis=0))
-    squarings = max(0, int(np.ceil(np.log2(norm / _THETA13)))) if norm > _THETA13 else 0
-    a = a / 2.0**squarings
-    eye = np.eye(n)
-    a2 = a @ a
-    a4 = a2 @ a2
-    a6 = a4 @ a2
-    b = _B13
-    u = a @ (a6 @ (b[13] * a6 + b[11] * a4 + b[9] * a2)
-             + b[7] * a6 + b[5] * a4 + b[3] * a2 + b[1] * eye)
-    v = a6 @ (b[12] * a6 + b[10] * a4 + b[8] * a2) + b[6] * a6 + b[4] * a4 + b[2] * a2 \
-        + b[0] * eye
-    result = np.linalg.solve(v - u, v + u)
-    for _ in range(squarings):
-        result = result @ result
-    return result * scale[:, None] / scale[None, :]
-
-
-def _balance(a):
-    """``(T^-1 A T, diag(T))`` with ``T`` a diagonal of powers of two."""
-    from scipy.linalg import matrix_balance
-
-    balanced, scaling = matrix_balance(a, permute=False, separate=True)
-    return balanced, scaling[0]
+__all__ = ["step_samples"]
 
 
 def step_samples(a, b, dt, n_points):
@@ -103,7 +45,15 @@ def step_samples(a, b, dt, n_points):
     -------
     numpy.ndarray
         ``(n, n_points)`` states for a unit step.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> step_samples(np.zeros((1, 1)), np.ones(1), 0.5, 3)  # x' = 1: x = t
+    array([[0. , 0.5, 1. ]])
     """
+    from scipy.linalg import expm
+
     n = a.shape[0]
     augmented = np.zeros((n + 1, n + 1))
     augmented[:n, :n] = a

@@ -1,211 +1,70 @@
-"""Compiled integration of a model's nonlinear equations (the pendulum).
+"""Integration of a model's nonlinear equations (the pendulum), by scipy.
 
 :meth:`ee3002.Model.step` with ``linear=False`` integrates ``x' = f(x, u)``
-for a constant (step) input with the adaptive Dormand–Prince 8(5,3) method
-(Hairer, Nørsett and Wanner, *Solving Ordinary Differential Equations I*,
-§II.10; the coefficients are scipy's, ``scipy.integrate.DOP853``), every
-step ending on a sample time so that samples are never interpolated.
+for a constant (step) input with ``scipy.integrate.odeint`` (LSODA: Adams
+up to order 12, switching to BDF where the problem turns stiff), calling a
+right-hand side that sympy prints from the model's equations
+(:func:`lambdify_system`).
 
-Why compiled: a slider move must answer within a few milliseconds, and a
-pendulum that swings or spins many times within ``t_final`` needs 10^4 to
-10^6 right-hand-side evaluations at the tolerance used here.  Called from
-Python (LSODA through ``scipy.integrate.odeint``) each evaluation costs
-about a microsecond; compiled with numba together with the integrator it
-costs a few tens of nanoseconds.
+Why LSODA through ``odeint``: its stepping loop is compiled, so a step costs
+little more than its right-hand-side calls (about 1 µs each from Python),
+and it returns every sample in one call.  Measured on the 2-core machine,
+nonlinear pendulum over 10 s at rtol 1e-11, atol 1e-14, 1001 samples
+(``python /tmp/numerics/integ_bench.py`` in the change that introduced this
+module; best of 5, error against DOP853 at rtol 1e-13):
 
-The right-hand side is printed from the sympy equations into a small module
-together with the integrator's source (numba does not cache on disk a
-function that receives another compiled function as an argument, so the
-integrator calls the right-hand side as a global of its own file).  The module is
-written once under a name that hashes its text, in :func:`cache_dir`, so the
-compilation (a few seconds) happens once per machine and later processes
-load it in a fraction of a second.
+=========================  =======================  ======================
+integrator                 defaults (1 N·m)         15 N·m (over the top)
+=========================  =======================  ======================
+``odeint`` (LSODA)         4.4 ms, 1413 calls       19 ms, 8554 calls
+``odeint`` + Jacobian      6.1 ms, 1402 calls       24 ms, 8554 calls
+``ode("dop853")``          50 ms (a call a sample)  58 ms
+``solve_ivp`` DOP853       48 ms, 2216 calls        228 ms, 15449 calls
+``solve_ivp`` LSODA + jac  31 ms, 1288 calls        114 ms, 8649 calls
+``solve_ivp`` Radau + jac  2409 ms, 43855 calls     6622 ms
+=========================  =======================  ======================
+
+Errors: ``odeint`` 6e-11 rad (defaults) and 7e-8 rad (15 N·m, 722 rad
+travelled), inside the 1e-6 rad the tests require.  The analytic Jacobian
+(sympy's) does not help: the problem is not stiff, Adams steps never use
+it.  ``solve_ivp`` takes its steps in Python (30 to 100 µs each), so it
+only serves the short event search of :meth:`Integrator.simulate`.
+
+A pendulum that spins many turns within ``t_final`` needs right-hand-side
+calls in proportion (about 28 a turn at this tolerance): the sliders'
+fastest corner (m = l = 0.1, g = 25, a 20 N·m step) travels 10^6 rad in
+10 s, 4.4 million calls, 10 to 15 s.  Explorers therefore stop such a curve
+where it leaves a bound (``stop`` of :meth:`Integrator.simulate`, the
+model's :attr:`ee3002.Model.explorer_stop`), a few turns in.
+
+:func:`dop853_tableau` gives the in-page explorer (:mod:`ee3002.web.spec`)
+the Dormand–Prince 8(5,3) coefficients for its JavaScript integrator.
 """
 
 from __future__ import annotations
 
 import functools
-import hashlib
-import importlib.util
-import inspect
-import os
-import sys
-import tempfile
-from pathlib import Path
+import warnings
+from typing import NamedTuple
 
 import numpy as np
 import sympy as sp
-from sympy.printing.pycode import PythonCodePrinter
 
-__all__ = ["Integrator", "cache_dir", "compile_system", "dop853_tableau"]
+__all__ = ["Integrator", "Simulation", "dop853_tableau", "lambdify_system"]
 
-#: Most steps one integration may take (about 0.5 µs each for the pendulum).
-MAX_STEPS = 20_000_000
-
-
-def cache_dir():
-    """Folder for the generated modules and numba's compiled code.
-
-    Returns
-    -------
-    pathlib.Path
-        ``$EE3002_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/ee3002`` (by
-        default ``~/.cache/ee3002``); a fresh temporary folder when that
-        cannot be written (nothing is then kept between processes).
-    """
-    explicit = os.environ.get("EE3002_CACHE_DIR")
-    if explicit:
-        folder = Path(explicit)
-    else:
-        base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-        folder = Path(base) / "ee3002"
-    folder = folder / "nonlinear"
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile(dir=folder):  # can we write here?
-            pass
-    except OSError:
-        folder = Path(tempfile.mkdtemp(prefix="ee3002-nonlinear-"))
-    return folder
-
-
-def _dop853(x, u, p, times, rtol, atol, a, b, e3, e5, states):
-    """Integrate ``x' = rhs(x, u, p)`` from ``times[0]`` through every sample.
-
-    Copied into each generated module, where ``rhs`` is that module's
-    right-hand side, and compiled there by numba (nopython).  Writes the
-    state at ``times[i]`` into ``states[i]`` and returns the number of
-    right-hand-side evaluations, or minus that number when the step size
-    collapsed (non-finite values) or ``MAX_STEPS`` ran out.
-    """
-    n = x.shape[0]
-    k = np.empty((13, n))
-    stage = np.empty(n)
-    new = np.empty(n)
-    rhs(x, u, p, k[0])  # noqa: F821 (the generated module's)
-    states[0, :] = x
-    t = times[0]
-    h = (times[1] - times[0]) / 4.0 if times.shape[0] > 1 else 0.0
-    evaluations, steps = 1, 0
-    for i in range(1, times.shape[0]):
-        while t < times[i]:
-            steps += 1
-            if steps > MAX_STEPS:
-                return -evaluations
-            last = t + h >= times[i]
-            hs = times[i] - t if last else h
-            for s in range(1, 12):
-                for c in range(n):
-                    v = 0.0
-                    for j in range(s):
-                        v += a[s, j] * k[j, c]
-                    stage[c] = x[c] + hs * v
-                rhs(stage, u, p, k[s])  # noqa: F821
-            for c in range(n):
-                v = 0.0
-                for j in range(12):
-                    v += b[j] * k[j, c]
-                new[c] = x[c] + hs * v
-            rhs(new, u, p, k[12])  # noqa: F821
-            evaluations += 12
-            # scipy's DOP853 error norm: the 5th-order estimate, damped by
-            # the 3rd-order one, over atol + rtol * max(|x|, |x_new|).
-            err5, err3 = 0.0, 0.0
-            for c in range(n):
-                scale = atol + rtol * max(abs(x[c]), abs(new[c]))
-                d5, d3 = 0.0, 0.0
-                for j in range(13):
-                    d5 += e5[j] * k[j, c]
-                    d3 += e3[j] * k[j, c]
-                err5 += (d5 / scale) ** 2
-                err3 += (d3 / scale) ** 2
-            if err5 == 0.0 and err3 == 0.0:
-                error = 0.0
-            else:
-                error = hs * err5 / np.sqrt((err5 + 0.01 * err3) * n)
-            if not error <= 1.0:  # rejected (or NaN): shrink and retry
-                factor = 0.2
-                if np.isfinite(error):
-                    factor = max(0.2, 0.9 * error ** -0.125)
-                h = hs * factor
-                if not h > 1e-14 * max(abs(t), abs(times[i])):
-                    return -evaluations
-                continue
-            grow = 10.0 if error == 0.0 else min(10.0, 0.9 * error ** -0.125)
-            x[:] = new
-            k[0, :] = k[12]
-            if last:
-                t = times[i]
-                h = max(h, hs * grow)
-            else:
-                t = t + hs
-                h = hs * grow
-        states[i, :] = x
-    return evaluations
-
-
-def _outputs(states, u, p, y):
-    """Every output at every sample: ``y[i] = output(states[i], u, p)``."""
-    for i in range(states.shape[0]):
-        output(states[i], u, p, y[i])  # noqa: F821 (the generated module's)
-
-
-_MODULE = '''\
-"""Generated by ee3002.integrate; do not edit (the name hashes the text)."""
-import math
-
-import numba
-import numpy as np
-
-MAX_STEPS = {max_steps}
-
-
-@numba.njit(cache=True)
-def rhs(x, u, p, out):
-{rhs}
-
-
-@numba.njit(cache=True)
-def output(x, u, p, out):
-{output}
-
-
-@numba.njit(cache=True)
-{dop853}
-
-@numba.njit(cache=True)
-{outputs}
-'''
-
-
-class _Printer(PythonCodePrinter):
-    """Python code whose functions are ``math``'s (numba compiles those)."""
-
-    def __init__(self):
-        super().__init__({"fully_qualified_modules": True, "standard": "python3"})
-
-
-def _assignments(target, expressions, names):
-    printer = _Printer()
-    lines = [f"    {target}[{i}] = {printer.doprint(e.xreplace(names))}"
-             for i, e in enumerate(expressions)]
-    return "\n".join(lines) or "    pass"
-
-
-@functools.cache
-def _load(text):
-    digest = hashlib.sha256(text.encode()).hexdigest()[:20]
-    path = cache_dir() / f"system_{digest}.py"
-    if not path.exists():
-        partial = path.with_suffix(f".{os.getpid()}.tmp")
-        partial.write_text(text, encoding="utf-8")
-        os.replace(partial, path)  # atomic: concurrent processes see all or nothing
-    spec = importlib.util.spec_from_file_location(f"ee3002_generated_{digest}", path)
-    module = importlib.util.module_from_spec(spec)
-    # Registered before it runs: numba's cached code re-imports its module by name.
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
+#: Most internal steps between two samples (``odeint``'s ``mxstep``).
+MAX_STEPS = 5_000_000
+#: Longest step, as a fraction of the shortest sample interval (``odeint``'s
+#: ``hmax``).  Unbounded, LSODA's Adams steps on a slow oscillation grow past
+#: the sample interval and its global error wanders with the tolerance
+#: (``python /tmp/numerics/lsoda_scan.py``, 10 s of the default pendulum: 1.8e-10
+#: rad at rtol 1e-11, 1.9e-11 at 1e-12); half an interval gives 2e-13 to
+#: 6e-13 at 1e-11 to 1e-13, for 2300 to 2900 evaluations instead of 1400 to
+#: 2500.
+HMAX_PER_SAMPLE = 0.5
+#: Samples in the first piece of a stopping integration; each next piece is
+#: twice as long (see :meth:`Integrator.simulate`).
+FIRST_PIECE = 16
 
 
 @functools.cache
@@ -222,8 +81,7 @@ def dop853_tableau():
         ``(13,)``: the 3rd- and 5th-order error estimates (the last entry,
         for the derivative at the new state, is 0).
 
-    Both this module and the in-page explorer (:mod:`ee3002.web.spec`) use
-    these, so that python and the page take the same steps.
+    The in-page explorer (:mod:`ee3002.web.spec`) integrates with these.
     """
     from scipy.integrate import DOP853
 
@@ -232,16 +90,57 @@ def dop853_tableau():
                  (DOP853.A[:stages, :stages], DOP853.B, DOP853.E3, DOP853.E5))
 
 
-class Integrator:
-    """A compiled ``x' = f(x, u; p)`` with outputs ``y = h(x, u; p)``.
+class Simulation(NamedTuple):
+    """What :meth:`Integrator.simulate` returns."""
 
-    Built by :func:`compile_system`; call :meth:`simulate`.
+    #: ``(len(times), n_states)``; NaN after a stop.
+    states: np.ndarray
+    #: ``(len(times), n_outputs)``; NaN after a stop.
+    outputs: np.ndarray
+    #: Right-hand-side evaluations used.
+    evaluations: int
+    #: Time [s] at which the stopping output reached its bound, else ``None``.
+    stopped: float | None
+
+
+class Integrator:
+    """``x' = f(x, u; p)`` with outputs ``y = h(x, u; p)``, as Python functions.
+
+    Built by :func:`lambdify_system`; call :meth:`simulate`.
     """
 
-    def __init__(self, module, n_states, n_outputs):
-        self._module, self.n_states, self.n_outputs = module, n_states, n_outputs
+    def __init__(self, rhs, outputs, n_states, n_outputs):
+        self._rhs, self._outputs = rhs, outputs
+        self.n_states, self.n_outputs = n_states, n_outputs
 
-    def simulate(self, x0, u, p, times, rtol, atol):
+    def outputs(self, states, u, p):
+        """Every output at every state: ``(len(states), n_outputs)``."""
+        states = np.asarray(states, dtype=float)
+        values = self._outputs(states.T, u, p)
+        return np.column_stack([np.broadcast_to(np.asarray(v, dtype=float), states.shape[:1])
+                                for v in values]) if values else np.empty((len(states), 0))
+
+    def _odeint(self, x0, times, args, rtol, atol):
+        from scipy.integrate import odeint
+
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")  # failures are reported through `info`
+            try:
+                states, info = odeint(self._rhs, x0, times, args=args, tfirst=True, rtol=rtol,
+                                      atol=atol, mxstep=MAX_STEPS, full_output=True,
+                                      hmax=HMAX_PER_SAMPLE * float(np.min(np.diff(times))))
+            except (ArithmeticError, ValueError) as exc:  # e.g. math.sin(inf)
+                raise RuntimeError(f"integration failed: {exc}") from None
+        evaluations = int(info["nfe"][-1]) if len(info["nfe"]) else 0
+        if info["message"] != "Integration successful." or not np.all(np.isfinite(states)):
+            reached = float(info["tcur"][-1]) if len(info["tcur"]) else float(times[0])
+            raise RuntimeError(f"integration failed at t = {reached:.6g} s after "
+                               f"{evaluations} evaluations ({info['message']}): the solution "
+                               "left the finite numbers or needed more than "
+                               f"{MAX_STEPS} steps between two samples")
+        return states, evaluations
+
+    def simulate(self, x0, u, p, times, rtol, atol, stop=None):
         """States and outputs at `times`, from `x0` at ``times[0]``.
 
         Parameters
@@ -251,45 +150,81 @@ class Integrator:
         u : array_like
             Constant inputs (the inputs' units).
         p : array_like
-            Parameter values, in the order given to :func:`compile_system`.
+            Parameter values, in the order given to :func:`lambdify_system`.
         times : array_like
-            Increasing sample times [s].
+            Increasing sample times [s], at least two.
         rtol, atol : float
             Relative and absolute local error tolerances of each step.
+        stop : tuple of (int, float), optional
+            ``(k, bound)``: stop where ``|y_k|`` first reaches ``bound`` (in
+            output ``k``'s unit); the samples after that time are NaN.  The
+            integration runs in pieces of :data:`FIRST_PIECE`, then twice as
+            many samples each, so it goes at most about twice as far as the
+            stop; the time itself is found by ``solve_ivp`` (DOP853, same
+            tolerances) with an event within its sample interval.
 
         Returns
         -------
-        states : numpy.ndarray
-            ``(len(times), n_states)``.
-        outputs : numpy.ndarray
-            ``(len(times), n_outputs)``.
-        evaluations : int
-            Right-hand-side evaluations used.
+        Simulation
+            ``states``, ``outputs``, ``evaluations`` and ``stopped`` (the
+            stop's time [s], or ``None``).
 
         Raises
         ------
         RuntimeError
             When the integration fails (non-finite values, or more than
-            ``MAX_STEPS`` steps).
+            ``MAX_STEPS`` steps between two samples).
         """
         times = np.ascontiguousarray(times, dtype=float)
-        x = np.array(x0, dtype=float)
-        u = np.array(u, dtype=float).reshape(-1)
-        p = np.array(p, dtype=float).reshape(-1)
-        states = np.empty((len(times), self.n_states))
-        evaluations = self._module._dop853(x, u, p, times, float(rtol), float(atol),
-                                           *dop853_tableau(), states)
-        if evaluations < 0:
-            raise RuntimeError(f"integration failed after {-evaluations} evaluations: "
-                               "the solution left the finite numbers or needed more than "
-                               f"{MAX_STEPS} steps")
-        outputs = np.empty((len(times), self.n_outputs))
-        self._module._outputs(states, u, p, outputs)
-        return states, outputs, evaluations
+        x0 = np.array(x0, dtype=float).reshape(-1)
+        u, p = (np.asarray(v, dtype=float).reshape(-1) for v in (u, p))
+        args = (*u.tolist(), *p.tolist())
+        rtol, atol = float(rtol), float(atol)
+        if stop is None:
+            states, evaluations = self._odeint(x0, times, args, rtol, atol)
+            return Simulation(states, self.outputs(states, u, p), evaluations, None)
+        k, bound = int(stop[0]), abs(float(stop[1]))
+        states = np.full((len(times), self.n_states), np.nan)
+        states[0] = x0
+        start, size, evaluations = 0, FIRST_PIECE, 0
+        while start < len(times) - 1:
+            end = min(start + size, len(times) - 1)
+            piece, n = self._odeint(states[start], times[start:end + 1], args, rtol, atol)
+            evaluations += n
+            outside = np.flatnonzero(np.abs(self.outputs(piece, u, p)[:, k]) >= bound)
+            if outside.size:
+                first = start + int(outside[0])  # > start unless it starts outside
+                if first == 0:
+                    return self._finish(states, u, p, evaluations, float(times[0]))
+                states[start:first] = piece[:first - start]
+                when, n = self._stop_time(states[first - 1], times[first - 1], times[first],
+                                          args, k, bound, u, p, rtol, atol)
+                return self._finish(states, u, p, evaluations + n, when)
+            states[start:end + 1] = piece
+            start, size = end, 2 * size
+        return self._finish(states, u, p, evaluations, None)
+
+    def _finish(self, states, u, p, evaluations, stopped):
+        outputs = self.outputs(states, u, p)
+        outputs[~np.all(np.isfinite(states), axis=1)] = np.nan
+        return Simulation(states, outputs, evaluations, stopped)
+
+    def _stop_time(self, x, t0, t1, args, k, bound, u, p, rtol, atol):
+        """When ``|y_k|`` reaches `bound` between samples ``t0`` and ``t1``."""
+        from scipy.integrate import solve_ivp
+
+        def event(_t, state, *_args):
+            return abs(float(self.outputs(state[None, :], u, p)[0, k])) - bound
+
+        event.terminal, event.direction = True, 1.0
+        solution = solve_ivp(self._rhs, (t0, t1), x, method="DOP853", args=args, rtol=rtol,
+                             atol=atol, events=event)
+        crossings = solution.t_events[0]
+        return (float(crossings[0]) if crossings.size else float(t1)), int(solution.nfev)
 
 
-def compile_system(rhs, outputs, states, inputs, parameters):
-    """Compile a first-order system for :meth:`Integrator.simulate`.
+def lambdify_system(rhs, outputs, states, inputs, parameters):
+    """Python functions of a first-order system for :meth:`Integrator.simulate`.
 
     Parameters
     ----------
@@ -303,21 +238,27 @@ def compile_system(rhs, outputs, states, inputs, parameters):
     Returns
     -------
     Integrator
-        Compiled on first use on this machine (a few seconds), loaded from
-        :func:`cache_dir` afterwards; the same object for the same system
-        within a process.
+        The right-hand side printed by ``sympy.lambdify`` with ``math``
+        functions (about 0.3 µs a call on floats: ``odeint`` calls it one
+        scalar state at a time), the outputs with numpy's (evaluated on
+        every sample at once).
+
+    Raises
+    ------
+    ValueError
+        When an expression holds a symbol that is neither a state, an input
+        nor a parameter.
     """
-    names = {}
-    for array, symbols in (("x", states), ("u", inputs), ("p", parameters)):
-        names.update({s: sp.Symbol(f"{array}[{i}]") for i, s in enumerate(symbols)})
-    free = set().union(*(sp.sympify(e).free_symbols for e in [*rhs, *outputs])) - set(names)
+    rhs, outputs = [sp.sympify(e) for e in rhs], [sp.sympify(e) for e in outputs]
+    states, inputs, parameters = list(states), list(inputs), list(parameters)
+    free = set().union(*(e.free_symbols for e in [*rhs, *outputs])) \
+        - set(states) - set(inputs) - set(parameters)
     if free:
-        raise ValueError(f"compile_system: symbols {sorted(map(str, free))} are neither "
+        raise ValueError(f"lambdify_system: symbols {sorted(map(str, free))} are neither "
                          "states, inputs nor parameters")
-    text = _MODULE.format(
-        max_steps=MAX_STEPS,
-        rhs=_assignments("out", rhs, names),
-        output=_assignments("out", outputs, names),
-        dop853=inspect.getsource(_dop853),
-        outputs=inspect.getsource(_outputs))
-    return Integrator(_load(text), len(states), len(outputs))
+    time = sp.Dummy("t")
+    # odeint calls f(t, x, *u, *p): the state unpacked, inputs and parameters
+    # as plain floats (its `args`).
+    f = sp.lambdify([time, states, *inputs, *parameters], list(rhs), "math")
+    h = sp.lambdify([states, inputs, parameters], list(outputs), "numpy")
+    return Integrator(f, h, len(states), len(outputs))

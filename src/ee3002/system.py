@@ -12,15 +12,16 @@ from __future__ import annotations
 
 import functools
 import math
+from typing import NamedTuple
 
 import numpy as np
 import sympy as sp
 
 from ee3002 import derive
-from ee3002.expm import expm, step_samples
+from ee3002.expm import step_samples
 from ee3002.printing import latex
 
-__all__ = ["Model"]
+__all__ = ["Model", "Stop"]
 
 #: Default number of time points in a step response.
 N_TIMEPTS = 1001
@@ -28,8 +29,8 @@ N_TIMEPTS = 1001
 #: (e.g. ``La``) counts as zero in :meth:`Model.step`.
 STIFF_LIMIT = 1e8
 #: Tolerances of each step of the nonlinear integration (:mod:`ee3002.integrate`).
-NONLINEAR_RTOL = 1e-11
-NONLINEAR_ATOL = 1e-14
+NONLINEAR_RTOL = 1e-12
+NONLINEAR_ATOL = 1e-15
 
 
 class Model:
@@ -424,7 +425,7 @@ class Model:
         return np.linspace(0.0, t_final, N_TIMEPTS)
 
     def step(self, timepts=None, t_final=None, output=None, input=None, amplitude=1.0,
-             linear=True, **params):
+             linear=True, stop=None, **params):
         """Step response from rest.
 
         Parameters
@@ -441,10 +442,19 @@ class Model:
             Size of the step, in the input's unit.
         linear : bool, optional
             For a nonlinear model, ``False`` integrates the nonlinear
-            equations (adaptive Dormand–Prince 8(5,3), compiled by numba,
-            rtol 1e-11, atol 1e-14 a step: :mod:`ee3002.integrate`);
-            ``True`` (default) uses the linearisation.
-            Linear models always use the exact route.
+            equations (scipy's ``odeint``, LSODA, rtol 1e-11, atol 1e-14 a
+            step, on a right-hand side printed by sympy:
+            :mod:`ee3002.integrate`); ``True`` (default) uses the
+            linearisation.  Linear models always use the exact route.  The
+            cost grows with the motion: about 5 ms for the default pendulum,
+            20 ms for 15 N·m (115 turns in 10 s), 10 to 15 s at the sliders'
+            fastest corner (10^5 turns), where `stop` helps.
+        stop : Stop, optional
+            With ``linear=False``: end the integration where the stop's
+            output first reaches its bound (e.g. :attr:`explorer_stop`, the
+            pendulum's two turns); the samples after that are NaN, and the
+            response's ``stopped`` is the time [s] and ``note`` says what
+            happened.  Ignored for linear responses.
         **params : float
             Parameter values by name; defaults fill the rest.
 
@@ -457,7 +467,8 @@ class Model:
             ``forced_response``), exact at the samples even for stiff models; an
             inductance so small that its pole is over 1e8 times faster than
             the sampling is taken as zero (singular perturbation, below
-            1e-10 relative change).
+            1e-10 relative change).  Every response has ``stopped`` and
+            ``note``, ``None`` unless `stop` ended it.
         """
         import control
 
@@ -475,16 +486,18 @@ class Model:
                              "is applied at t = 0 s), with at least 2 points")
         values = self.values(**params)
         if not linear and not self.is_linear:
-            return self._nonlinear_step(timepts, output, input, amplitude, values)
+            return self._nonlinear_step(timepts, output, input, amplitude, values, stop)
         a, b, c, d, states = self._stepping_matrices(timepts, values)
         i, o = self.inputs.index(input), self.outputs.index(output)
         x = amplitude * _exact_states(a, b[:, i], timepts)
         y = c[o] @ x + d[o, i] * amplitude
-        return control.TimeResponseData(
+        response = control.TimeResponseData(
             timepts, y, x, np.full_like(timepts, amplitude), issiso=True,
             output_labels=[output], input_labels=[input], state_labels=list(states),
             title=f"{self.title}: step of {amplitude:g} {self.signals[input].unit} in {input}",
             sysname=self.name, params=values)
+        response.stopped = response.note = None
+        return response
 
     @functools.cache
     def structural_parameters(self, zeros=frozenset()):
@@ -526,6 +539,11 @@ class Model:
         return a, b, c, d, states
 
     # ----------------------------------------------------- nonlinear model
+    #: Where explorers stop a nonlinear curve (:class:`Stop`, passed as
+    #: :meth:`step`'s ``stop``), or ``None``: set by a lecture example whose
+    #: motion can run away (the pendulum, spinning over the top).
+    explorer_stop = None
+
     @functools.cached_property
     def nonlinear_form(self):
         """:class:`ee3002.derive.FirstOrderForm` of the full equations."""
@@ -534,13 +552,13 @@ class Model:
 
     @functools.cached_property
     def _nonlinear_integrator(self):
-        from ee3002.integrate import compile_system
+        from ee3002.integrate import lambdify_system
 
         form = self.nonlinear_form
-        return compile_system(list(form.rhs), list(form.outputs), form.states, form.inputs,
-                              self._symbols)
+        return lambdify_system(list(form.rhs), list(form.outputs), form.states, form.inputs,
+                               self._symbols)
 
-    def _nonlinear_step(self, timepts, output, input, amplitude, values):
+    def _nonlinear_step(self, timepts, output, input, amplitude, values, stop=None):
         import control
 
         form = self.nonlinear_form
@@ -551,20 +569,33 @@ class Model:
         u = [numbers.get(n, 0.0) for n in self.inputs]
         u[self.inputs.index(input)] += amplitude
         times = np.concatenate([[0.0], timepts]) if timepts[0] > 0 else timepts
+        if stop is not None:
+            if not isinstance(stop, Stop):
+                raise ValueError(f"stop = {stop!r} must be an ee3002.system.Stop")
+            stop_output = self._check_signal(stop.output, "output")
+            if not (math.isfinite(float(stop.bound)) and stop.bound > 0):
+                raise ValueError(f"stop bound = {stop.bound!r} "
+                                 f"{self.signals[stop_output].unit} must be finite and > 0")
+            limit = (self.outputs.index(stop_output), stop.bound)
         try:
-            states, outputs, _ = self._nonlinear_integrator.simulate(
-                x0, u, list(values.values()), times, NONLINEAR_RTOL, NONLINEAR_ATOL)
+            run = self._nonlinear_integrator.simulate(
+                x0, u, list(values.values()), times, NONLINEAR_RTOL, NONLINEAR_ATOL,
+                stop=None if stop is None else limit)
         except RuntimeError as exc:
             raise RuntimeError(f"{self.name}: {exc}") from None
         skip = len(times) - len(timepts)
-        states, y = states[skip:].T, outputs[skip:, self.outputs.index(output)]
-        return control.TimeResponseData(
+        states, y = run.states[skip:].T, run.outputs[skip:, self.outputs.index(output)]
+        response = control.TimeResponseData(
             timepts, y, states, np.full_like(timepts, u[self.inputs.index(input)]),
             issiso=True, output_labels=[output], input_labels=[input],
             state_labels=list(form.state_names),
             title=f"{self.title} (nonlinear): step of {amplitude:g} "
                   f"{self.signals[input].unit} in {input}",
             sysname=self.name, params=values)
+        response.stopped = run.stopped
+        response.note = None if run.stopped is None else stop.describe(
+            run.stopped, self.signals[stop.output].unit)
+        return response
 
     # --------------------------------------------------------------- display
     @property
@@ -605,6 +636,8 @@ def _exact_states(a, b, timepts):
     Both are exact for a step (the input is constant between samples), as
     python-control's ``forced_response`` is.
     """
+    from scipy.linalg import expm
+
     n = a.shape[0]
     if n == 0:
         return np.zeros((0, len(timepts)))
@@ -616,6 +649,38 @@ def _exact_states(a, b, timepts):
     augmented = np.zeros((n + 1, n + 1))
     augmented[:n, :n], augmented[:n, n] = a, b
     for k, h in enumerate(np.diff(times)):
-        phi = expm(augmented * h)
+        phi = expm(augmented * h)  # scipy.linalg.expm
         x[:, k + 1] = phi[:n, :n] @ x[:, k] + phi[:n, n]
     return x[:, len(times) - len(timepts):]
+
+
+class Stop(NamedTuple):
+    """Where a nonlinear step response stops: ``|output|`` reaching ``bound``.
+
+    Passed as ``stop`` to :meth:`Model.step` with ``linear=False``; a
+    model's :attr:`Model.explorer_stop` is the one its explorer uses.
+
+    Parameters
+    ----------
+    output : str
+        Output name, e.g. ``"theta"``.
+    bound : float
+        Bound on ``|output|``, in its unit (> 0).
+    meaning : str
+        What reaching it means, for the explorer's note, e.g. ``"over the
+        top: it spins on, faster every turn"``.
+
+    Examples
+    --------
+    >>> Stop("theta", 12.566, "over the top").describe(0.5, "rad")
+    'over the top (|theta| passed 12.6 rad at t = 0.5 s; the curve stops there)'
+    """
+
+    output: str
+    bound: float
+    meaning: str
+
+    def describe(self, time, unit):
+        """The note for a response stopped at `time` [s]; `unit` is the output's."""
+        return (f"{self.meaning} (|{self.output}| passed {self.bound:.3g} {unit} at "
+                f"t = {time:.3g} s; the curve stops there)")

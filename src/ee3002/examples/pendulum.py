@@ -22,9 +22,11 @@ Defaults are the lecture's exercise: m = 1 kg, l = 1 m, g = 9.81 m/s^2,
 a 1 N·m step, 10 s.
 """
 
+import math
+
 import sympy as sp
 
-from ee3002.system import Model
+from ee3002.system import Model, Stop
 from ee3002.examples._build import d, parameter, signal
 
 
@@ -47,6 +49,13 @@ def build():
     M, L, G = m.symbol, l.symbol, g.symbol
     th = theta.symbol
     equations = [sp.Eq(tc.symbol - M * G * L * sp.sin(th), M * L**2 * d(th, 2))]
-    return Model("pendulum", "Pendulum", [m, l, g], [tc], [theta], equations,
+    model = Model("pendulum", "Pendulum", [m, l, g], [tc], [theta], equations,
                   t_final=10.0, operating_point={"theta": 0}, step_amplitude=1.0,
                   step_bounds=(0.0, 20.0))
+    # From rest under a constant torque, a pendulum that passes the top
+    # (|theta| > pi) gains T_c 2 pi of energy a turn and never turns back: the
+    # explorer stops its nonlinear curve two turns in instead of integrating
+    # up to 10^6 rad (the sliders' fastest corner, 10 s of computing).
+    model.explorer_stop = Stop("theta", 4 * math.pi,
+                               "over the top: it spins on, faster every turn")
+    return model
