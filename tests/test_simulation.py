@@ -210,12 +210,12 @@ def test_dc_motor_steady_speed_final_value_theorem():
 
 # ------------------------------------------------------------ nonlinear pendulum
 def nonlinear_reference(amplitude, t, m=1.0, l=1.0, g=9.81):
-    """LSODA (Adams/BDF multistep) at rtol 1e-13: another family of methods
-    than the model's (Runge-Kutta DOP853, ee3002.integrate), at a tolerance
-    a hundred times tighter."""
+    """Runge-Kutta DOP853 at rtol 1e-13: another family of methods than the
+    model's (LSODA, Adams multistep, ee3002.integrate), at a tolerance ten
+    times tighter."""
     def f(_t, x):
         return [x[1], amplitude / (m * l**2) - g / l * math.sin(x[0])]
-    sol = solve_ivp(f, (0, t[-1]), [0.0, 0.0], method="LSODA", t_eval=t, rtol=1e-13,
+    sol = solve_ivp(f, (0, t[-1]), [0.0, 0.0], method="DOP853", t_eval=t, rtol=1e-13,
                     atol=1e-14)
     return sol.y[0]
 
@@ -230,9 +230,12 @@ def test_nonlinear_pendulum_accurate_to_1e_6(amplitude):
 
 @pytest.mark.parametrize(("amplitude", "m", "l", "g", "relative"), [
     (1.0, 2.0, 0.5, 9.81, 1e-8), (15.0, 2.0, 0.5, 9.81, 1e-8),
-    # The sliders' fastest corner: ~1.6e5 revolutions in 10 s, 3.7e5 steps
-    # whose local errors (rtol 1e-11) add up; measured 2e-7.
-    (20.0, 0.1, 0.1, 25.0, 1e-6)])
+    # Every corner of the sliders (m, l, g, step); the fastest, m = l = 0.1
+    # and 20 N·m, spins ~1.6e5 revolutions in 10 s, about 5e6 right-hand-side
+    # evaluations (10 to 20 s) whose local errors add up.
+    *[(20.0, m, l, g, 1e-6) for m in (0.1, 10.0) for l in (0.1, 5.0) for g in (1.0, 25.0)],
+    # (a step of 0 is rest: the energy is exactly 0)
+    (0.0, 0.1, 0.1, 25.0, 1e-6)])
 def test_nonlinear_pendulum_conserves_energy(amplitude, m, l, g, relative):
     """(1/2) m l^2 w^2 - Tc theta + m g l (1 - cos theta) = 0 along the motion."""
     pend = ee3002.model("pendulum")
@@ -263,6 +266,42 @@ def test_nonlinear_differs_visibly_for_a_large_step():
     # 15 N·m exceeds m g l = 9.81 N·m: the pendulum goes over the top.
     assert np.max(non) > 2 * math.pi
     assert np.max(np.abs(non - lin)) > 1.0
+
+
+def test_explorer_stop_ends_a_spinning_pendulum_two_turns_in():
+    """Over the top the nonlinear curve stops where |theta| reaches 4 pi; until
+    then it is the full integration's, and where it swings nothing changes."""
+    pend = ee3002.model("pendulum")
+    stop = pend.explorer_stop
+    assert stop.output == "theta" and stop.bound == pytest.approx(4 * math.pi)
+    full = pend.step(amplitude=15.0, linear=False)
+    stopped = pend.step(amplitude=15.0, linear=False, stop=stop)
+    crossing = np.interp(4 * math.pi, full.outputs, full.time)  # theta rises monotonically here
+    assert stopped.stopped == pytest.approx(crossing, abs=1e-4)
+    kept = stopped.time < stopped.stopped
+    np.testing.assert_allclose(stopped.outputs[kept], full.outputs[kept], rtol=1e-9, atol=1e-12)
+    assert np.all(np.isnan(stopped.outputs[~kept])) and np.all(np.isnan(stopped.states[:, ~kept]))
+    assert "over the top" in stopped.note and f"t = {stopped.stopped:.3g} s" in stopped.note
+    # The fastest corner: two turns within 0.04 s, not 10^6 rad.
+    corner = pend.step(amplitude=20.0, linear=False, stop=stop, m=0.1, l=0.1, g=25.0)
+    assert 0.0 < corner.stopped < 0.05 and np.nanmax(np.abs(corner.outputs)) < 4 * math.pi
+    # A swing that never goes over: no stop, the same curve.
+    swing = pend.step(amplitude=4.0, linear=False, stop=stop)
+    assert swing.stopped is None and swing.note is None
+    # (integrated in pieces of 16, 32, ... samples: the same to the tolerance)
+    np.testing.assert_allclose(swing.outputs, pend.step(amplitude=4.0, linear=False).outputs,
+                               rtol=0, atol=1e-9)
+    assert pend.step(amplitude=15.0, stop=stop).stopped is None  # linear: ignored
+
+
+def test_stop_is_validated():
+    pend = ee3002.model("pendulum")
+    with pytest.raises(ValueError, match="unknown output 'omega'"):
+        pend.step(linear=False, stop=ee3002.system.Stop("omega", 1.0, "x"))
+    with pytest.raises(ValueError, match=r"stop bound = -1.0 rad must be finite and > 0"):
+        pend.step(linear=False, stop=ee3002.system.Stop("theta", -1.0, "x"))
+    with pytest.raises(ValueError, match="must be an ee3002.system.Stop"):
+        pend.step(linear=False, stop=("theta", 1.0))
 
 
 def test_inverted_pendulum_is_unstable():
@@ -313,10 +352,12 @@ def test_step_matches_python_control_forced_response(name, output, input):
 
 
 def test_expm_matches_a_40_digit_reference():
+    """scipy's expm (which ee3002 uses) on the stiff disk drive and random
+    matrices; step_samples' repeated squaring against mpmath's exp(M k dt)."""
     import mpmath
-    from scipy.linalg import expm as scipy_expm
+    from scipy.linalg import expm
 
-    from ee3002.expm import expm
+    from ee3002.expm import step_samples
 
     mpmath.mp.dps = 40
     rng = np.random.default_rng(7)
@@ -325,10 +366,20 @@ def test_expm_matches_a_40_digit_reference():
                                  k=4765.859288466391, b=0.009909153975280619)
     stiff = np.zeros((5, 5))
     stiff[:4, :4], stiff[:4, 4] = a * 2e-6, b[:, 1] * 2e-6
-    cases = [stiff] + [rng.standard_normal((n, n)) * size / n
-                       for n in (1, 2, 3, 5, 7) for size in (1e-6, 1e-2, 1.0, 30.0, 1e3)]
-    for a in cases:
-        exact = np.array(mpmath.expm(mpmath.matrix(a.tolist())).tolist(), dtype=float)
+    # Random matrices of norm near 1000 (exp ~ 1e140, far from any A dt of
+    # the lecture): scipy is within 3.8e-10 elementwise (the removed balanced
+    # Padé copy was within 1e-11); everywhere else, the stiff case included,
+    # within 1e-11.
+    cases = [(stiff, 1e-11)] + [(rng.standard_normal((n, n)) * size / n,
+                                 1e-9 if size > 100 else 1e-11)
+                                for n in (1, 2, 3, 5, 7) for size in (1e-6, 1e-2, 1.0, 30.0, 1e3)]
+    for m, rtol in cases:
+        exact = np.array(mpmath.expm(mpmath.matrix(m.tolist())).tolist(), dtype=float)
         tol = 1e-13 * np.max(np.abs(exact))
-        assert np.max(np.abs(expm(a) - exact)) <= max(tol, 4 * np.max(np.abs(scipy_expm(a) - exact)))
-        np.testing.assert_allclose(expm(a), exact, rtol=1e-11, atol=tol)
+        np.testing.assert_allclose(expm(m), exact, rtol=rtol, atol=tol)
+    samples = step_samples(a, b[:, 1], 2e-6, 1001)
+    for k in (1, 7, 100, 1000):
+        exact = mpmath.expm(mpmath.matrix((stiff * k).tolist()))
+        column = np.array([float(exact[i, 4]) for i in range(4)])
+        np.testing.assert_allclose(samples[:, k], column, rtol=1e-9,
+                                   atol=1e-12 * np.max(np.abs(column)))
