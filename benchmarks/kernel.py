@@ -200,7 +200,7 @@ def run(log=print, count=MOVES):
                         "compute ≥ 5× faster", speedup >= SPEEDUP_GOAL))
         if r["rhs_calls"]:
             calls = median(r["rhs_calls"])
-            notes.append(f"{name}, nonlinear curve: the compiled DOP853 (rtol 1e-11, "
+            notes.append(f"{name}, nonlinear curve: scipy's odeint (LSODA, rtol 1e-12, "
                          f"ee3002.integrate) evaluated the right-hand side {calls:.0f} times "
                          "per response (median; "
                          f"{min(r['rhs_calls'])} to {max(r['rhs_calls'])} over the moves: "

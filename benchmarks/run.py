@@ -2,11 +2,13 @@
 
     python benchmarks/run.py                 # everything (./dev bench); ~7 min
     python benchmarks/run.py --only kernel   # one part, printed, results.md untouched
+    python benchmarks/run.py --only nonlinear
 
 Parts, in the order they run: ``derive`` (first derivation, cold
 processes), ``kernel`` (JupyterLab slider updates), ``book`` (clean build
 and cached rebuild in a copy of the working tree), ``inpage`` (in-page
-explorer updates in Chromium) and ``weight`` (page weight in Chromium).
+explorer updates in Chromium), ``weight`` (page weight in Chromium) and
+``nonlinear`` (the nonlinear pendulum: first step, moves, slider corners).
 ``inpage`` and ``weight`` measure the book that ``book`` just built, or
 else an existing build (the copy's, then the repository's ``_build/html``;
 ``--site`` names another).  A full run writes ``benchmarks/results.md``
@@ -30,13 +32,14 @@ sys.path.insert(0, str(HERE))
 
 import machine
 
-PARTS = ("derive", "kernel", "book", "inpage", "weight")
+PARTS = ("derive", "kernel", "book", "inpage", "weight", "nonlinear")
 TITLES = {
     "1": "Kernel-side slider update (JupyterLab)",
     "2": "In-page explorer update (static book, headless Chromium)",
     "3": "First derivation (cold processes)",
     "4": "Book build",
     "5": "Page weight",
+    "6": "Nonlinear pendulum (kernel)",
 }
 
 
@@ -66,6 +69,10 @@ def run_part(name, args):
         import weight
 
         return weight.run(site=args.site, log=_log), []
+    if name == "nonlinear":
+        import nonlinear
+
+        return nonlinear.run(log=_log)
     raise ValueError(f"unknown part {name!r}; valid parts: {', '.join(PARTS)}")
 
 
@@ -106,10 +113,11 @@ def _what(section):
     import derive
     import inpage
     import kernel
+    import nonlinear
 
     import book
 
-    module = {"1": kernel, "2": inpage, "3": derive, "4": book}.get(section)
+    module = {"1": kernel, "2": inpage, "3": derive, "4": book, "6": nonlinear}.get(section)
     if module is None:
         import weight
 

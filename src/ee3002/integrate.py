@@ -109,8 +109,8 @@ class Integrator:
     Built by :func:`lambdify_system`; call :meth:`simulate`.
     """
 
-    def __init__(self, rhs, outputs, n_states, n_outputs):
-        self._rhs, self._outputs = rhs, outputs
+    def __init__(self, rhs, constants, outputs, n_states, n_outputs):
+        self._rhs, self._constants, self._outputs = rhs, constants, outputs
         self.n_states, self.n_outputs = n_states, n_outputs
 
     def outputs(self, states, u, p):
@@ -178,7 +178,7 @@ class Integrator:
         times = np.ascontiguousarray(times, dtype=float)
         x0 = np.array(x0, dtype=float).reshape(-1)
         u, p = (np.asarray(v, dtype=float).reshape(-1) for v in (u, p))
-        args = (*u.tolist(), *p.tolist())
+        args = (*self._constants(u.tolist(), p.tolist()), *u.tolist(), *p.tolist())
         rtol, atol = float(rtol), float(atol)
         if stop is None:
             states, evaluations = self._odeint(x0, times, args, rtol, atol)
@@ -239,9 +239,8 @@ def lambdify_system(rhs, outputs, states, inputs, parameters):
     -------
     Integrator
         The right-hand side printed by ``sympy.lambdify`` with ``math``
-        functions (about 0.3 µs a call on floats: ``odeint`` calls it one
-        scalar state at a time), the outputs with numpy's (evaluated on
-        every sample at once).
+        functions (``odeint`` calls it one state at a time, about 1 µs a
+        call), the outputs with numpy's (evaluated on every sample at once).
 
     Raises
     ------
@@ -256,9 +255,22 @@ def lambdify_system(rhs, outputs, states, inputs, parameters):
     if free:
         raise ValueError(f"lambdify_system: symbols {sorted(map(str, free))} are neither "
                          "states, inputs nor parameters")
+    from ee3002.web.spec import _split_constants
+
+    # The parts of f made of inputs and parameters alone are computed once per
+    # simulation (``constants``), and the state reaches f as Python floats
+    # (``tolist``): numpy scalars make each call slower.  Measured on the
+    # 15 N·m pendulum, 10085 calls, median of 15 runs interleaved
+    # (``python /tmp/numerics/rhs_variants3.py``, loaded machine): plain
+    # lambdify 38 ms, constants split 34 ms, split and floats 24 ms.
+    split, constants = _split_constants(rhs, states)
     time = sp.Dummy("t")
-    # odeint calls f(t, x, *u, *p): the state unpacked, inputs and parameters
-    # as plain floats (its `args`).
-    f = sp.lambdify([time, states, *inputs, *parameters], list(rhs), "math")
+    names = list(constants)
+    flat = sp.lambdify([time, *states, *names, *inputs, *parameters], split, "math")
+
+    def f(t, x, *args):
+        return flat(t, *x.tolist(), *args)
+
+    c = sp.lambdify([inputs, parameters], list(constants.values()), "math")
     h = sp.lambdify([states, inputs, parameters], list(outputs), "numpy")
-    return Integrator(f, h, len(states), len(outputs))
+    return Integrator(f, c, h, len(states), len(outputs))
