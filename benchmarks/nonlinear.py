@@ -76,7 +76,7 @@ def run(log=print, count=MOVES):
     matplotlib.use("Agg")
     import ee3002
     from ee3002.explorer import Explorer
-    from kernel import CURVES, moves
+    from kernel import CURVES, _CountingEvaluations, moves
 
     rows, notes = [], []
     first = first_step()
@@ -90,15 +90,16 @@ def run(log=print, count=MOVES):
 
     pend = ee3002.model("pendulum")
     explorer = Explorer(pend, curves=CURVES["pendulum"])
-    curve, update = [], []
+    curve, update, counter = [], [], _CountingEvaluations()
     for k, (slider, value) in enumerate(moves(explorer, count + 4)):
         if slider.value == value:
             continue
         start = time.perf_counter()
         slider.value = value  # Explorer.update: both curves, numbers, PNG
         updated = time.perf_counter()
-        pend.step(timepts=explorer.timepts, amplitude=explorer.sliders["amplitude"].value,
-                  linear=False, stop=pend.explorer_stop, **explorer.values())
+        with counter:
+            pend.step(timepts=explorer.timepts, amplitude=explorer.sliders["amplitude"].value,
+                      linear=False, stop=pend.explorer_stop, **explorer.values())
         computed = time.perf_counter()
         if k >= 4:
             update.append(updated - start)
@@ -118,7 +119,9 @@ def run(log=print, count=MOVES):
         f"max over moves {ms(max(update))}, over corners {ms(max(corner_update))}")
     rows.append(Row("6b", "explorer's nonlinear curve: `step(linear=False, stop=explorer_stop)`, "
                     f"{len(curve)} moves across every slider", "pendulum",
-                    f"{ms(median(curve))} (p90 {ms(quantile(curve, 0.9))}, max {ms(max(curve))})",
+                    f"{ms(median(curve))} (p90 {ms(quantile(curve, 0.9))}, max {ms(max(curve))}; "
+                    f"{median(counter.calls):.0f} right-hand-side calls, at most "
+                    f"{max(counter.calls)})",
                     "≤ 20 ms", median(curve) <= CURVE_GOAL))
     rows.append(Row("6c", "pendulum explorer update (both curves + redraw), the moves", "pendulum",
                     f"{ms(median(update))} (p90 {ms(quantile(update, 0.9))})", "≤ 30 ms",
