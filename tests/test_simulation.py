@@ -294,6 +294,26 @@ def test_explorer_stop_ends_a_spinning_pendulum_two_turns_in():
     assert pend.step(amplitude=15.0, stop=stop).stopped is None  # linear: ignored
 
 
+def test_pendulum_explorer_stops_its_nonlinear_curve_and_says_why():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from ee3002.explorer import Explorer
+
+    pend = ee3002.model("pendulum")
+    explorer = Explorer(pend, curves={"linearised": {}, "nonlinear": {"linear": False}})
+    assert "over the top" not in explorer.numbers.value  # 1 N·m swings
+    explorer.sliders["amplitude"].value = 15.0
+    linear, nonlinear = (np.asarray(line.get_ydata(), dtype=float) for line in explorer.lines)
+    stopped = pend.step(amplitude=15.0, linear=False, stop=pend.explorer_stop).stopped
+    assert np.all(np.isfinite(linear))
+    np.testing.assert_array_equal(np.isnan(nonlinear), explorer.timepts > stopped)
+    assert np.nanmax(nonlinear) < 4 * math.pi
+    assert f"over the top: it spins on, faster every turn (|theta| passed 12.6 rad at " \
+           f"t = {stopped:.3g} s; the curve stops there)" in explorer.numbers.value
+    assert explorer.axes.get_ylim()[1] <= 20  # the axis fits the two turns, not 722 rad
+
+
 def test_stop_is_validated():
     pend = ee3002.model("pendulum")
     with pytest.raises(ValueError, match="unknown output 'omega'"):
