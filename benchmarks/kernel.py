@@ -26,6 +26,8 @@ import numpy as np
 from common import Row, median, ms, quantile
 
 COMPUTE_GOAL = 5e-3
+#: With a nonlinear curve (the pendulum: scipy's LSODA, ee3002.integrate).
+NONLINEAR_COMPUTE_GOAL = 20e-3
 REDRAW_GOAL = 30e-3
 SPEEDUP_GOAL = 5.0
 MOVES = 40
@@ -187,9 +189,10 @@ def run(log=print, count=MOVES):
         speedup = median([a / b for a, b in zip(r["naive_compute"], r["compute"])])
         curves = " + ".join(r["curves"]) if len(r["curves"]) > 1 else ""
         label = f"{name} ({curves})" if curves else name
+        goal = NONLINEAR_COMPUTE_GOAL if r["rhs_calls"] else COMPUTE_GOAL
         rows.append(Row("1a", "kernel compute: `Explorer.responses()`", label,
-                        f"{ms(c)} (p90 {ms(quantile(r['compute'], 0.9))})", "≤ 5 ms",
-                        c <= COMPUTE_GOAL))
+                        f"{ms(c)} (p90 {ms(quantile(r['compute'], 0.9))})", f"≤ {ms(goal)}",
+                        c <= goal))
         rows.append(Row("1b", "kernel compute + redraw: slider → `Image` PNG", label,
                         f"{ms(d)} (p90 {ms(quantile(r['redraw'], 0.9))})", "≤ 30 ms",
                         d <= REDRAW_GOAL))

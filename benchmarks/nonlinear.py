@@ -90,7 +90,10 @@ def run(log=print, count=MOVES):
 
     pend = ee3002.model("pendulum")
     explorer = Explorer(pend, curves=CURVES["pendulum"])
-    curve, update, counter = [], [], _CountingEvaluations()
+    # The same moves on an explorer of the linearised curve alone, side by
+    # side: the difference is what the nonlinear curve adds to an update.
+    alone = Explorer(pend)
+    curve, update, baseline, counter = [], [], [], _CountingEvaluations()
     for k, (slider, value) in enumerate(moves(explorer, count + 4)):
         if slider.value == value:
             continue
@@ -101,9 +104,13 @@ def run(log=print, count=MOVES):
             pend.step(timepts=explorer.timepts, amplitude=explorer.sliders["amplitude"].value,
                       linear=False, stop=pend.explorer_stop, **explorer.values())
         computed = time.perf_counter()
+        name = next(n for n, s in explorer.sliders.items() if s is slider)
+        alone.sliders[name].value = value
+        linear_only = time.perf_counter() - computed
         if k >= 4:
             update.append(updated - start)
             curve.append(computed - updated)
+            baseline.append(linear_only)
     explorer.reset()
     corner_update, worst = [], None
     for corner in corners(explorer):
@@ -124,7 +131,8 @@ def run(log=print, count=MOVES):
                     f"{max(counter.calls)})",
                     "≤ 20 ms", median(curve) <= CURVE_GOAL))
     rows.append(Row("6c", "pendulum explorer update (both curves + redraw), the moves", "pendulum",
-                    f"{ms(median(update))} (p90 {ms(quantile(update, 0.9))})", "≤ 30 ms",
+                    f"{ms(median(update))} (p90 {ms(quantile(update, 0.9))}); the linearised "
+                    f"curve alone, same moves: {ms(median(baseline))}", "≤ 30 ms",
                     median(update) <= REDRAW_GOAL))
     slowest = max(max(update), max(corner_update))
     rows.append(Row("6d", "slowest explorer update: the moves and all "
@@ -147,3 +155,77 @@ def run(log=print, count=MOVES):
                  "never turns back, and integrating 10^6 rad takes seconds; "
                  "`step(linear=False)` itself integrates the whole window.")
     return rows, notes
+
+
+def candidates(log=print):
+    """The comparison behind ``ee3002.integrate``'s choice, printed (not in the table).
+
+    ``python benchmarks/nonlinear.py``: every candidate scipy integrator on
+    the pendulum (1 and 15 N·m, and m = 0.5, l = 0.3, g = 20 at 2 N·m) at
+    rtol 1e-11, its time (best of 3), right-hand-side calls and largest error
+    against DOP853 at rtol 1e-13; then LSODA's error for tolerances and
+    largest steps (``hmax``, in sample intervals).
+    """
+    import math
+    import warnings
+
+    import numpy as np
+    from scipy.integrate import ode, odeint, solve_ivp
+
+    def f(_t, x, u, m, l, g):
+        return [x[1], u / (m * l * l) - g / l * math.sin(x[0])]
+
+    def jac(_t, x, u, m, l, g):
+        return [[0.0, 1.0], [-g / l * math.cos(x[0]), 0.0]]
+
+    T = np.linspace(0.0, 10.0, 1001)
+
+    def per_sample_dop853(args, rtol):
+        solver = ode(lambda t, x: f(t, x, *args)).set_integrator(
+            "dop853", rtol=rtol, atol=rtol * 1e-3, nsteps=10**8)
+        solver.set_initial_value([0.0, 0.0], 0.0)
+        return np.array([[0.0, 0.0]] + [solver.integrate(t) for t in T[1:]]), 0
+
+    def lsoda(args, rtol, hmax=0.0, dfun=None):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            y, info = odeint(f, [0.0, 0.0], T, args=args, tfirst=True, rtol=rtol,
+                             atol=rtol * 1e-3, hmax=hmax, Dfun=dfun, mxstep=10**7,
+                             full_output=True)
+        return y, int(info["nfe"][-1])
+
+    def ivp(method, **kw):
+        def run(args, rtol):
+            s = solve_ivp(f, (0.0, 10.0), [0.0, 0.0], method=method, t_eval=T, args=args,
+                          rtol=rtol, atol=rtol * 1e-3, **kw)
+            return s.y.T, int(s.nfev)
+        return run
+
+    methods = {"odeint (LSODA)": lambda a, r: lsoda(a, r),
+               "odeint + Jacobian": lambda a, r: lsoda(a, r, dfun=jac),
+               "ode('dop853'), a call a sample": per_sample_dop853,
+               "solve_ivp DOP853": ivp("DOP853"),
+               "solve_ivp LSODA + Jacobian": ivp("LSODA", jac=jac),
+               "solve_ivp Radau + Jacobian": ivp("Radau", jac=jac)}
+    cases = {"1 N·m": (1.0, 1.0, 1.0, 9.81), "15 N·m": (15.0, 1.0, 1.0, 9.81),
+             "m=0.5 l=0.3 g=20, 2 N·m": (2.0, 0.5, 0.3, 20.0)}
+    for label, args in cases.items():
+        reference = solve_ivp(f, (0.0, 10.0), [0.0, 0.0], method="DOP853", t_eval=T,
+                              args=args, rtol=1e-13, atol=1e-15).y.T
+        for name, method in methods.items():
+            best = math.inf
+            for _ in range(3):
+                start = time.perf_counter()
+                y, calls = method(args, 1e-11)
+                best = min(best, time.perf_counter() - start)
+            log(f"{label}: {name}: {ms(best)}, {calls} calls, error "
+                f"{np.max(np.abs(y[:, 0] - reference[:, 0])):.1e} rad")
+        for rtol in (1e-11, 1e-12, 1e-13):
+            for fraction in (0.0, 1.0, 0.5):
+                y, calls = lsoda(args, rtol, hmax=fraction * (T[1] - T[0]))
+                log(f"{label}: LSODA rtol {rtol:g}, hmax {fraction:g} sample: error "
+                    f"{np.max(np.abs(y[:, 0] - reference[:, 0])):.1e} rad, {calls} calls")
+
+
+if __name__ == "__main__":
+    candidates()

@@ -9,9 +9,9 @@ right-hand side that sympy prints from the model's equations
 Why LSODA through ``odeint``: its stepping loop is compiled, so a step costs
 little more than its right-hand-side calls (about 1 µs each from Python),
 and it returns every sample in one call.  Measured on the 2-core machine,
-nonlinear pendulum over 10 s at rtol 1e-11, atol 1e-14, 1001 samples
-(``python /tmp/numerics/integ_bench.py`` in the change that introduced this
-module; best of 5, error against DOP853 at rtol 1e-13):
+nonlinear pendulum over 10 s at rtol 1e-11, atol 1e-14, 1001 samples (best
+of 5, error against DOP853 at rtol 1e-13; ``python benchmarks/nonlinear.py``
+repeats the comparison):
 
 =========================  =======================  ======================
 integrator                 defaults (1 N·m)         15 N·m (over the top)
@@ -25,17 +25,19 @@ integrator                 defaults (1 N·m)         15 N·m (over the top)
 =========================  =======================  ======================
 
 Errors: ``odeint`` 6e-11 rad (defaults) and 7e-8 rad (15 N·m, 722 rad
-travelled), inside the 1e-6 rad the tests require.  The analytic Jacobian
-(sympy's) does not help: the problem is not stiff, Adams steps never use
-it.  ``solve_ivp`` takes its steps in Python (30 to 100 µs each), so it
+travelled), inside the 1e-6 rad the tests require.  The model asks for rtol
+1e-12 with steps of at most half a sample interval (:data:`HMAX_PER_SAMPLE`,
+:data:`ee3002.system.NONLINEAR_RTOL`): 2e-13 and 1.4e-8 rad, 2400 and 10000
+calls.  The analytic Jacobian (sympy's) does not help: the problem is not
+stiff, Adams steps never use it.  ``solve_ivp`` takes its steps in Python (30 to 100 µs each), so it
 only serves the short event search of :meth:`Integrator.simulate`.
 
 A pendulum that spins many turns within ``t_final`` needs right-hand-side
-calls in proportion (about 28 a turn at this tolerance): the sliders'
-fastest corner (m = l = 0.1, g = 25, a 20 N·m step) travels 10^6 rad in
-10 s, 4.4 million calls, 10 to 15 s.  Explorers therefore stop such a curve
-where it leaves a bound (``stop`` of :meth:`Integrator.simulate`, the
-model's :attr:`ee3002.Model.explorer_stop`), a few turns in.
+calls in proportion (about 30 a turn): the sliders' fastest corner (m = l
+= 0.1, g = 25, a 20 N·m step) travels 10^6 rad in 10 s, 5 million calls, 10
+to 20 s.  Explorers therefore stop such a curve where it leaves a bound
+(``stop`` of :meth:`Integrator.simulate`, the model's
+:attr:`ee3002.Model.explorer_stop`), a few turns in.
 
 :func:`dop853_tableau` gives the in-page explorer (:mod:`ee3002.web.spec`)
 the Dormand–Prince 8(5,3) coefficients for its JavaScript integrator.
@@ -57,7 +59,7 @@ MAX_STEPS = 5_000_000
 #: Longest step, as a fraction of the shortest sample interval (``odeint``'s
 #: ``hmax``).  Unbounded, LSODA's Adams steps on a slow oscillation grow past
 #: the sample interval and its global error wanders with the tolerance
-#: (``python /tmp/numerics/lsoda_scan.py``, 10 s of the default pendulum: 1.8e-10
+#: (``python benchmarks/nonlinear.py``, 10 s of the default pendulum: 1.8e-10
 #: rad at rtol 1e-11, 1.9e-11 at 1e-12); half an interval gives 2e-13 to
 #: 6e-13 at 1e-11 to 1e-13, for 2300 to 2900 evaluations instead of 1400 to
 #: 2500.
@@ -261,7 +263,7 @@ def lambdify_system(rhs, outputs, states, inputs, parameters):
     # simulation (``constants``), and the state reaches f as Python floats
     # (``tolist``): numpy scalars make each call slower.  Measured on the
     # 15 N·m pendulum, 10085 calls, median of 15 runs interleaved
-    # (``python /tmp/numerics/rhs_variants3.py``, loaded machine): plain
+    # (loaded machine): plain
     # lambdify 38 ms, constants split 34 ms, split and floats 24 ms.
     split, constants = _split_constants(rhs, states)
     time = sp.Dummy("t")

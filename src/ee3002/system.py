@@ -29,6 +29,11 @@ N_TIMEPTS = 1001
 #: (e.g. ``La``) counts as zero in :meth:`Model.step`.
 STIFF_LIMIT = 1e8
 #: Tolerances of each step of the nonlinear integration (:mod:`ee3002.integrate`).
+#: At 1e-12 (steps at most half a sample interval) the pendulum is within 3e-10
+#: rad of DOP853 at rtol 1e-13 where it swings near the top (m = 0.5, l = 0.3,
+#: g = 20, 2 N·m) and 1.4e-8 rad at 15 N·m (722 rad); at 1e-11 the first was
+#: 2.4e-9 rad, too far for the in-page integrator's 1e-8 relative agreement
+#: near theta = 0 (``python benchmarks/nonlinear.py``).
 NONLINEAR_RTOL = 1e-12
 NONLINEAR_ATOL = 1e-15
 
@@ -442,13 +447,13 @@ class Model:
             Size of the step, in the input's unit.
         linear : bool, optional
             For a nonlinear model, ``False`` integrates the nonlinear
-            equations (scipy's ``odeint``, LSODA, rtol 1e-11, atol 1e-14 a
+            equations (scipy's ``odeint``, LSODA, rtol 1e-12, atol 1e-15 a
             step, on a right-hand side printed by sympy:
             :mod:`ee3002.integrate`); ``True`` (default) uses the
             linearisation.  Linear models always use the exact route.  The
-            cost grows with the motion: about 5 ms for the default pendulum,
-            20 ms for 15 N·m (115 turns in 10 s), 10 to 15 s at the sliders'
-            fastest corner (10^5 turns), where `stop` helps.
+            cost grows with the motion: a few ms for the default pendulum,
+            10 to 40 ms for 15 N·m (115 turns in 10 s), 10 to 20 s at the
+            sliders' fastest corner (1.6e5 turns), where `stop` helps.
         stop : Stop, optional
             With ``linear=False``: end the integration where the stop's
             output first reaches its bound (e.g. :attr:`explorer_stop`, the
