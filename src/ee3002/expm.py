@@ -1,11 +1,13 @@
 """Exact step samples of a linear system on a uniform time grid.
 
-The matrix exponential is scipy's (``scipy.linalg.expm``).  Measured on the
-2-core machine (``timeit``, best of 5 x 200): scipy takes 13, 15 (4x4: 12
-on a quiet run) and 15 µs for 2x2, 4x4 and 6x6 matrices, where the Padé-13
-copy this module used to hold took 91 to 99 µs; on the disk drive's stiff
-``A dt`` (entries up to 5e8) scipy is within 1e-13 of a 40-digit mpmath
-reference (``tests/test_expm.py``).
+The matrix exponential is scipy's (``scipy.linalg.expm``), faster than the
+scaling-and-squaring Padé-13 copy this module used to hold: ``timeit``, best
+of 5 x 200, on 2x2, 4x4 and 6x6 random matrices, scipy 13, 56 and 15 µs
+against 91, 92 and 99 µs (2-core machine at load average 5; at 16: 38, 93,
+12 against 237, 164, 84 µs; quiet, per issue 13: 9.5, 11.9, 13.8 against
+50, 55, 56 µs).  On the disk drive's stiff ``A dt`` (entries 2e-6 to 2.2e4)
+scipy is within 1e-11 of a 40-digit mpmath reference
+(``test_expm_matches_a_40_digit_reference`` in ``tests/test_simulation.py``).
 
 What stays is the project's own: :func:`step_samples`, the exact step
 response at every sample from a single exponential by repeated squaring.
