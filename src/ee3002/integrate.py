@@ -59,10 +59,10 @@ MAX_STEPS = 5_000_000
 #: Longest step, as a fraction of the shortest sample interval (``odeint``'s
 #: ``hmax``).  Unbounded, LSODA's Adams steps on a slow oscillation grow past
 #: the sample interval and its global error wanders with the tolerance
-#: (``python benchmarks/nonlinear.py``, 10 s of the default pendulum: 1.8e-10
-#: rad at rtol 1e-11, 1.9e-11 at 1e-12); half an interval gives 2e-13 to
-#: 6e-13 at 1e-11 to 1e-13, for 2300 to 2900 evaluations instead of 1400 to
-#: 2500.
+#: (``python benchmarks/nonlinear.py``, theta over 10 s of the default
+#: pendulum: 6.3e-11 rad at rtol 1e-11, 8.1e-12 at 1e-12, 2.8e-13 at 1e-13);
+#: half an interval gives 5.7e-14, 1.7e-13 and 6.4e-14 rad, for 2392, 2922
+#: and 2346 evaluations instead of 1413, 2521 and 1862.
 HMAX_PER_SAMPLE = 0.5
 #: Samples in the first piece of a stopping integration; each next piece is
 #: twice as long (see :meth:`Integrator.simulate`).

@@ -29,10 +29,10 @@ N_TIMEPTS = 1001
 #: (e.g. ``La``) counts as zero in :meth:`Model.step`.
 STIFF_LIMIT = 1e8
 #: Tolerances of each step of the nonlinear integration (:mod:`ee3002.integrate`).
-#: At 1e-12 (steps at most half a sample interval) the pendulum is within 3e-10
-#: rad of DOP853 at rtol 1e-13 where it swings near the top (m = 0.5, l = 0.3,
-#: g = 20, 2 N·m) and 1.4e-8 rad at 15 N·m (722 rad); at 1e-11 the first was
-#: 2.4e-9 rad, too far for the in-page integrator's 1e-8 relative agreement
+#: At 1e-12 (steps at most half a sample interval) theta is within 8.7e-12 rad
+#: of DOP853 at rtol 1e-13 where it swings near the top (m = 0.5, l = 0.3, g =
+#: 20, 2 N·m) and 1.4e-8 rad at 15 N·m (722 rad); at 1e-11 the first was
+#: 3.5e-10 rad, too far for the in-page integrator's 1e-8 relative agreement
 #: near theta = 0 (``python benchmarks/nonlinear.py``).
 NONLINEAR_RTOL = 1e-12
 NONLINEAR_ATOL = 1e-15
