@@ -115,7 +115,7 @@ def run(site=None, log=print, runs=RUNS, relatives=None):
     for relative, (scores, metrics, failed) in results.items():
         ok = all(scores[c] >= GOALS[c] for c in CATEGORIES)
         measured = " / ".join(f"{scores[c]:g}" for c in CATEGORIES) + f" ({_metric_text(metrics)})"
-        rows.append(Row(f"6 lighthouse (median of {runs})", "perf / a11y / best practices / SEO",
+        rows.append(Row(f"7 lighthouse (median of {runs})", "perf / a11y / best practices / SEO",
                         relative.removesuffix(".html"), measured,
                         "≥ 90 / 100 / 100 / ≥ 95", ok))
         if failed:

@@ -2,11 +2,13 @@
 
     python benchmarks/run.py                 # everything (./dev bench); ~7 min
     python benchmarks/run.py --only kernel   # one part, printed, results.md untouched
+    python benchmarks/run.py --only nonlinear
 
 Parts, in the order they run: ``derive`` (first derivation, cold
 processes), ``kernel`` (JupyterLab slider updates), ``book`` (clean build
 and cached rebuild in a copy of the working tree), ``inpage`` (in-page
 explorer updates in Chromium), ``weight`` (page weight in Chromium) and
+``nonlinear`` (the nonlinear pendulum: first step, moves, slider corners) and
 ``lighthouse`` (Lighthouse mobile scores, median of three runs per page,
 served compressed).  ``inpage``, ``weight`` and ``lighthouse`` measure the book that ``book`` just built, or
 else an existing build (the copy's, then the repository's ``_build/html``;
@@ -31,14 +33,15 @@ sys.path.insert(0, str(HERE))
 
 import machine
 
-PARTS = ("derive", "kernel", "book", "inpage", "weight", "lighthouse")
+PARTS = ("derive", "kernel", "book", "inpage", "weight", "nonlinear", "lighthouse")
 TITLES = {
     "1": "Kernel-side slider update (JupyterLab)",
     "2": "In-page explorer update (static book, headless Chromium)",
     "3": "First derivation (cold processes)",
     "4": "Book build",
     "5": "Page weight",
-    "6": "Lighthouse on a phone (served compressed)",
+    "6": "Nonlinear pendulum (kernel)",
+    "7": "Lighthouse on a phone (served compressed)",
 }
 
 
@@ -68,6 +71,10 @@ def run_part(name, args):
         import weight
 
         return weight.run(site=args.site, log=_log), []
+    if name == "nonlinear":
+        import nonlinear
+
+        return nonlinear.run(log=_log)
     if name == "lighthouse":
         import lighthouse
 
@@ -112,11 +119,12 @@ def _what(section):
     import derive
     import inpage
     import kernel
+    import nonlinear
 
     import book
 
-    module = {"1": kernel, "2": inpage, "3": derive, "4": book}.get(section)
-    if section == "6":
+    module = {"1": kernel, "2": inpage, "3": derive, "4": book, "6": nonlinear}.get(section)
+    if section == "7":
         import lighthouse
 
         module = lighthouse
