@@ -93,7 +93,7 @@ def test_bridged_tee_state_is_the_bridging_capacitor_voltage():
 
 def test_equations_latex_uses_the_lecture_notation():
     text = ee3002.model("dc_motor").equations_latex()
-    assert r"\dot{i_{a}}" in text and r"\ddot{\theta}" in text and "(t)" not in text
+    assert r"\dot{i}_{a}" in text and r"\ddot{\theta}" in text and "(t)" not in text
 
 
 def test_metrics_of_a_first_order_step():

@@ -18,6 +18,7 @@ import sympy as sp
 
 from ee3002 import derive
 from ee3002.expm import expm, step_samples
+from ee3002 import printing
 from ee3002.printing import latex
 
 __all__ = ["Model"]
@@ -74,7 +75,14 @@ class Model:
         self.inputs = tuple(sig.name for sig in inputs)
         self.outputs = tuple(sig.name for sig in outputs)
         self.internal = tuple(sig.name for sig in internal)
-        self.equations = list(equations)
+        #: The equations as the model file declares them (built under
+        #: ``sympy.evaluate(False)``: the slide's term and factor order), for
+        #: printing; :attr:`equations` is the same, evaluated, for computing.
+        self.declared_equations = list(equations)
+        self.equations = [printing.evaluated(eq) for eq in equations]
+        #: ``True`` for a linearisation about a non-zero equilibrium: its
+        #: signals are deviations and print as ``\\delta x``.
+        self.deviations = False
         self.t_final = float(t_final)
         self.operating_point = dict(operating_point or {})
         self.step_amplitude = float(step_amplitude)
@@ -253,6 +261,7 @@ class Model:
             step_bounds=self.step_bounds)
         model.operating_point = {names[f]: v for f, v in op.items()}
         model.nonlinear = self
+        model.deviations = any(v != 0 for v in op.values())
         return model
 
     # ----------------------------------------------------------- derivations
@@ -584,16 +593,91 @@ class Model:
         lin = self.linear
         return derive.laplace_equations(lin.equations, lin._all_signals)
 
+    def _print_settings(self):
+        if not self.deviations:
+            return {}
+        names = set()
+        for sig in self.signals.values():
+            name = sig.symbol.func.__name__
+            names |= {name, derive._transform(sig.symbol).func.__name__}
+        return {"deviations": names}
+
+    @property
+    def _rank(self):
+        return {p.symbol: k for k, p in enumerate(self.parameters.values())}
+
     def equations_latex(self):
         """The time-domain equations as one LaTeX ``aligned`` block.
+
+        A declared model prints its equations as its file declares them
+        (the slide's arrangement, term and factor order); a linearisation
+        prints in the canonical form (unknowns on the left, highest
+        derivative first, inputs on the right), its signals as deviations
+        ``\\delta\\theta`` when the equilibrium is not zero.
 
         Returns
         -------
         str
             LaTeX, in the lecture's dot notation.
         """
-        rows = [rf"{latex(eq.lhs)} &= {latex(eq.rhs)}" for eq in self.equations]
+        settings = self._print_settings()
+        if hasattr(self, "nonlinear"):
+            eqs = [printing.canonical_equation(eq, self._unknowns, self._input_symbols,
+                                               self._rank) for eq in self.equations]
+        else:
+            eqs = self.declared_equations
+        rows = []
+        for eq in eqs:
+            lhs = printing.equation_latex(eq.lhs, **settings)
+            rows += printing._rows(lhs, printing._flatten(eq.rhs), printing.MAX_LINE,
+                                   **settings)
         return r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}"
+
+    def laplace_latex(self):
+        """The Laplace-transformed equations in canonical form, LaTeX.
+
+        Each equation has the unknown transforms on the left, each
+        multiplied by a polynomial in ``s`` in descending powers with
+        collected coefficients, and the inputs on the right.
+
+        Returns
+        -------
+        str
+            A LaTeX ``aligned`` block.
+        """
+        lin = self.linear
+        big = [derive._transform(f) for f in lin._unknowns]
+        inputs = [derive._transform(f) for f in lin._input_symbols]
+        settings = lin._print_settings()
+        rows = []
+        for eq in self.laplace_equations():
+            eq = printing.canonical_equation(eq, big, inputs, self._rank)
+            rows += printing._rows(printing.equation_latex(eq.lhs, **settings), eq.rhs,
+                                   printing.MAX_LINE, **settings)
+        return r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}"
+
+    def transfer_function_latex(self, output=None, input=None):
+        """``Y(s)/U(s) = N(s)/D(s)`` in LaTeX, polynomials in descending powers.
+
+        Parameters
+        ----------
+        output, input : str, optional
+            Signal names; default to the main output and input.
+
+        Returns
+        -------
+        str
+            LaTeX; a result wider than the book's column is an ``aligned``
+            block with ``P(s)`` and ``Q(s)`` on lines of their own.
+        """
+        output = self._check_signal(output, "output")
+        input = self._check_signal(input, "input")
+        settings = self.linear._print_settings()
+        y = derive._transform(self.signals[output].symbol)
+        u = derive._transform(self.signals[input].symbol)
+        lhs = rf"\frac{{{latex(y, **settings)}}}{{{latex(u, **settings)}}}"
+        return printing.rational_latex(self.transfer_function(output, input), lhs=lhs,
+                                       rank=self._rank, **settings)
 
 
 def _exact_states(a, b, timepts):

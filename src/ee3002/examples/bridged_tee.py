@@ -47,9 +47,10 @@ def build():
     v2 = signal("v2", "v_2", "V", "middle node voltage (node 2)")
     V1, V2, V3 = vi.symbol, v2.symbol, v3.symbol
     R1, R2, C1, C2 = (p.symbol for p in (r1, r2, c1, c2))
-    equations = [
-        sp.Eq((V2 - V1) / R1 + (V2 - V3) / R2 + C1 * d(V2), 0),
-        sp.Eq((V3 - V2) / R2 + C2 * (d(V3) - d(V1)), 0),
-    ]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [
+            sp.Eq((V2 - V1) / R1 + (V2 - V3) / R2 + C1 * d(V2), 0),
+            sp.Eq((V3 - V2) / R2 + C2 * (d(V3) - d(V1)), 0),
+        ]
     return Model("bridged_tee", "Bridged-tee circuit", [r1, r2, c1, c2], [vi], [v3, v2],
                   equations, t_final=10e-3, step_amplitude=1.0)

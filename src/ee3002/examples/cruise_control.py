@@ -42,9 +42,10 @@ def build():
     v = signal("v", "v", "m/s", "velocity")
     x = signal("x", "x", "m", "position")
     M, B = m.symbol, b.symbol
-    equations = [
-        sp.Eq(M * d(x.symbol, 2) + B * d(x.symbol), u.symbol),
-        sp.Eq(v.symbol, d(x.symbol)),
-    ]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [
+            sp.Eq(M * d(x.symbol, 2) + B * d(x.symbol), u.symbol),
+            sp.Eq(v.symbol, d(x.symbol)),
+        ]
     return Model("cruise_control", "Cruise control", [m, b], [u], [v, x], equations,
                   t_final=100.0, step_amplitude=500.0)

@@ -78,10 +78,11 @@ def build():
     omega = signal("omega", "omega", "rad/s", "rotor speed")
     ia = signal("ia", "i_a", "A", "armature current")
     th = theta.symbol
-    equations = [
-        armature_equation(p, ia.symbol, va.symbol, th),
-        sp.Eq(p["Jm"] * d(th, 2) + p["b"] * d(th), p["Kt"] * ia.symbol),
-        sp.Eq(omega.symbol, d(th)),
-    ]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [
+            armature_equation(p, ia.symbol, va.symbol, th),
+            sp.Eq(p["Jm"] * d(th, 2) + p["b"] * d(th), p["Kt"] * ia.symbol),
+            sp.Eq(omega.symbol, d(th)),
+        ]
     return Model("dc_motor", "DC motor", params, [va], [theta, omega, ia], equations,
                   t_final=0.1, step_amplitude=1.0)

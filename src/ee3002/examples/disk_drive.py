@@ -50,9 +50,10 @@ def build():
     th1 = signal("theta1", "theta1", "rad", "motor angle")
     T1, T2 = th1.symbol, th2.symbol
     I1, I2, K, B = (p.symbol for p in (i1, i2, k, b))
-    equations = [
-        sp.Eq(I1 * d(T1, 2) + B * (d(T1) - d(T2)) + K * (T1 - T2), mc.symbol + md.symbol),
-        sp.Eq(I2 * d(T2, 2) + B * (d(T2) - d(T1)) + K * (T2 - T1), 0),
-    ]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [
+            sp.Eq(I1 * d(T1, 2) + B * (d(T1) - d(T2)) + K * (T1 - T2), mc.symbol + md.symbol),
+            sp.Eq(I2 * d(T2, 2) + B * (d(T2) - d(T1)) + K * (T2 - T1), 0),
+        ]
     return Model("disk_drive", "Disk-drive read head", [i1, i2, k, b], [mc, md], [th2, th1],
                   equations, t_final=2e-3, step_amplitude=1e-3)

@@ -56,13 +56,14 @@ def build():
     ia = signal("ia", "i_a", "A", "armature current")
     tau = signal("tau", "tau", "N·m", "gear mesh torque on the motor shaft")
     tm, tl = theta_m.symbol, theta_l.symbol
-    equations = [
-        armature_equation(p, ia.symbol, va.symbol, tm),
-        sp.Eq(p["Jm"] * d(tm, 2) + p["b"] * d(tm), p["Kt"] * ia.symbol - tau.symbol),
-        sp.Eq(p["JL"] * d(tl, 2) + p["bL"] * d(tl), p["N"] * tau.symbol),
-        sp.Eq(tm, p["N"] * tl),
-        sp.Eq(omega_l.symbol, d(tl)),
-    ]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [
+            armature_equation(p, ia.symbol, va.symbol, tm),
+            sp.Eq(p["Jm"] * d(tm, 2) + p["b"] * d(tm), p["Kt"] * ia.symbol - tau.symbol),
+            sp.Eq(p["JL"] * d(tl, 2) + p["bL"] * d(tl), p["N"] * tau.symbol),
+            sp.Eq(tm, p["N"] * tl),
+            sp.Eq(omega_l.symbol, d(tl)),
+        ]
     return Model("gear_motor", "DC gear motor", params, [va],
                   [theta_l, omega_l, theta_m, ia], equations, t_final=0.25, internal=[tau],
                   step_amplitude=1.0)

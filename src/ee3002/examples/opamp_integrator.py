@@ -40,6 +40,7 @@ def build():
     c = parameter("C", "C", 1e-6, (1e-9, 1e-5), "F", "feedback capacitor")
     vin = signal("vin", "v_in", "V", "input voltage")
     vo = signal("vo", "v_o", "V", "output voltage")
-    equations = [sp.Eq(vin.symbol / rin.symbol + c.symbol * d(vo.symbol), 0)]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [sp.Eq(vin.symbol / rin.symbol + c.symbol * d(vo.symbol), 0)]
     return Model("opamp_integrator", "Op-amp integrator", [rin, c], [vin], [vo], equations,
                   t_final=1.0, step_amplitude=1.0)

@@ -44,6 +44,7 @@ def build():
     v2 = signal("v2", "v_2", "V", "second input voltage")
     vo = signal("vo", "v_o", "V", "output voltage")
     R1, R2, RF = (p.symbol for p in (r1, r2, rf))
-    equations = [sp.Eq(v1.symbol / R1 + v2.symbol / R2 + vo.symbol / RF, 0)]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [sp.Eq(v1.symbol / R1 + v2.symbol / R2 + vo.symbol / RF, 0)]
     return Model("opamp_summer", "Op-amp summer", [r1, r2, rf], [v1, v2], [vo], equations,
                   t_final=1.0, step_amplitude=1.0)

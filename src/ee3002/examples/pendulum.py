@@ -46,7 +46,8 @@ def build():
     theta = signal("theta", "theta", "rad", "angle from the downward vertical")
     M, L, G = m.symbol, l.symbol, g.symbol
     th = theta.symbol
-    equations = [sp.Eq(tc.symbol - M * G * L * sp.sin(th), M * L**2 * d(th, 2))]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [sp.Eq(tc.symbol - M * G * L * sp.sin(th), M * L**2 * d(th, 2))]
     return Model("pendulum", "Pendulum", [m, l, g], [tc], [theta], equations,
                   t_final=10.0, operating_point={"theta": 0}, step_amplitude=1.0,
                   step_bounds=(0.0, 20.0))

@@ -57,9 +57,10 @@ def build():
     x = signal("x", "x", "m", "wheel displacement")
     X, Y, R = x.symbol, y.symbol, r.symbol
     M1, M2, B, KS, KW = (p.symbol for p in (m1, m2, b, ks, kw))
-    equations = [
-        sp.Eq(B * (d(Y) - d(X)) + KS * (Y - X) - KW * (X - R), M1 * d(X, 2)),
-        sp.Eq(-KS * (Y - X) - B * (d(Y) - d(X)), M2 * d(Y, 2)),
-    ]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [
+            sp.Eq(B * (d(Y) - d(X)) + KS * (Y - X) - KW * (X - R), M1 * d(X, 2)),
+            sp.Eq(-KS * (Y - X) - B * (d(Y) - d(X)), M2 * d(Y, 2)),
+        ]
     return Model("quarter_car", "Quarter-car suspension", [m1, m2, b, ks, kw], [r], [y, x],
                   equations, t_final=3.0, step_amplitude=0.05)

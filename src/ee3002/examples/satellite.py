@@ -40,7 +40,8 @@ def build():
     fc = signal("Fc", "F_c", "N", "thruster force")
     md = signal("Md", "M_d", "N·m", "disturbance moment")
     theta = signal("theta", "theta", "rad", "attitude angle")
-    equations = [sp.Eq(fc.symbol * arm.symbol + md.symbol,
-                       inertia.symbol * d(theta.symbol, 2))]
+    with sp.evaluate(False):  # keep the slide's term and factor order
+        equations = [sp.Eq(fc.symbol * arm.symbol + md.symbol,
+                           inertia.symbol * d(theta.symbol, 2))]
     return Model("satellite", "Satellite attitude", [inertia, arm], [fc, md], [theta],
                   equations, t_final=10.0, step_amplitude=1.0)
