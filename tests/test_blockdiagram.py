@@ -124,3 +124,64 @@ def test_response_figure_draws_every_response():
     assert [line.get_label() for line in lines] == ["block diagram", "closed form"]
     np.testing.assert_allclose(lines[0].get_ydata(), lines[1].get_ydata(), atol=1e-12)
     assert lines[1].get_linestyle() == "--"
+
+
+# ------------------------------------------------- one description, two uses
+CRUISE = ee3002.model("cruise_control")
+DIAGRAMS = {
+    "pendulum": lambda: bd.pendulum_diagram(PENDULUM),
+    "pendulum_linear": lambda: bd.pendulum_diagram(PENDULUM, linear=True),
+    "satellite": lambda: bd.satellite_diagram(SATELLITE),
+    "cruise_control": lambda: bd.cruise_control_diagram(CRUISE),
+}
+
+
+@pytest.mark.parametrize("name", sorted(DIAGRAMS))
+def test_drawing_and_interconnect_have_the_same_blocks_and_wiring(name):
+    import matplotlib.pyplot as plt
+
+    diagram = DIAGRAMS[name]()
+    fig = bd.draw(diagram)
+    system = bd.interconnect(diagram)
+    assert plt.get_fignums() == []
+    assert set(fig.blocks) == {sub.name for sub in system.syslist}
+    assert fig.wires == bd.wiring(system)
+    # every block but the sums is a box with its label in the picture
+    texts = [t.get_text() for t in fig.findobj(__import__("matplotlib.text").text.Text)]
+    for block, tex in fig.blocks.items():
+        if diagram.block(block).kind != "sum":
+            assert f"${tex}$" in texts, (block, tex)
+    assert fig.get_label().startswith("Block diagram of")
+    assert fig.caption.startswith("Block diagram of")
+    svg = fig._repr_svg_()
+    assert svg.lstrip().startswith("<?xml") and "<svg" in svg
+
+
+def test_block_labels_are_the_models_symbols():
+    fig = bd.draw(bd.pendulum_diagram(PENDULUM))
+    assert fig.blocks["input_gain"] == r"\frac{1}{m l^{2}}"
+    assert fig.blocks["integrator_1"] == r"\frac{1}{s}"
+    assert fig.blocks["gravity"] == r"-\frac{g}{l} \sin{\left(\cdot \right)}"
+    cruise = bd.draw(bd.cruise_control_diagram(CRUISE))
+    assert cruise.blocks["friction"] == r"\frac{b}{m}"
+    assert cruise.wires >= {("integrator_v", "friction"), ("friction", "sum")}
+
+
+@pytest.mark.parametrize("params", [{}, {"m": 1500.0, "b": 120.0}])
+def test_cruise_control_loop_simulates_the_models_step(params):
+    loop = bd.cruise_control_loop(CRUISE, **params)
+    resp = bd.simulate(loop, t_final=100.0, amplitude=500.0)
+    for k, out in enumerate(("v", "x")):
+        ref = CRUISE.step(t_final=100.0, amplitude=500.0, output=out, **params)
+        np.testing.assert_allclose(resp.outputs[k], ref.outputs, rtol=0,
+                                   atol=1e-7 * np.max(np.abs(ref.outputs)))
+    # closed form v = (u/b)(1 - exp(-b t/m))
+    m, b = params.get("m", 1000.0), params.get("b", 50.0)
+    np.testing.assert_allclose(resp.outputs[0], 500.0 / b * (1 - np.exp(-b * resp.time / m)),
+                               rtol=0, atol=1e-7)
+
+
+def test_diagram_alt_text_names_every_block():
+    alt = bd.satellite_diagram(SATELLITE).alt
+    assert alt.startswith("Block diagram of the satellite")
+    assert alt.count("a block that") == 5 and "integrates θ̈" in alt

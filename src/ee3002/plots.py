@@ -9,13 +9,198 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["step_figure", "pole_zero_figure", "bode_figure"]
+__all__ = ["step_figure", "pole_zero_figure", "bode_figure", "SVGFigure", "new_figure",
+           "FONT_SIZE"]
+
+#: Base font size of every figure [pt]: a 6.4-inch figure shown 360 px wide
+#: (a phone) keeps tick labels near 8 px and labels near 10 px.
+FONT_SIZE = 13
+
+from matplotlib.figure import Figure as _Figure  # noqa: E402
+
+
+class SVGFigure(_Figure):
+    """A matplotlib figure that a notebook shows as SVG.
+
+    IPython's inline backend gives every figure a PNG; this class adds
+    ``_repr_svg_``, which JupyterLab and the book (myst-nb prefers
+    ``image/svg+xml`` to ``image/png``) show instead: vector graphics stay
+    sharp at any width, a 360 px phone included.  The SVG has an opaque
+    white background, a light card on a dark page.
+    """
+
+    def to_svg(self):
+        """The figure as SVG text (white background, no date stamp).
+
+        Returns
+        -------
+        str
+        """
+        import io
+
+        import matplotlib
+
+        buf = io.StringIO()
+        # Computer Modern maths, like the page's MathJax
+        with matplotlib.rc_context({"mathtext.fontset": "cm", "svg.hashsalt": "ee3002"}):
+            self.savefig(buf, format="svg", facecolor="white", metadata={"Date": None})
+        return buf.getvalue()
+
+    def _repr_svg_(self):
+        return self.to_svg()
+
+
+def new_figure(width=6.4, height=3.4, **kwargs):
+    """A new :class:`SVGFigure` not registered with pyplot.
+
+    Parameters
+    ----------
+    width, height : float, optional
+        Size [inch] at 96 dpi.
+    **kwargs
+        Passed to :class:`matplotlib.figure.Figure` (default
+        ``layout="constrained"``).
+
+    Returns
+    -------
+    SVGFigure
+    """
+    return SVGFigure(figsize=(width, height), dpi=96, **{"layout": "constrained", **kwargs})
 
 
 def _figure(width=6.4, height=3.4):
-    from matplotlib.figure import Figure
+    return new_figure(width, height)
 
-    return Figure(figsize=(width, height), dpi=96, layout="constrained")
+
+#: SI prefixes for the time axis: (largest duration [s], prefix, scale).
+_TIME_PREFIXES = ((1e-6, "ns", 1e-9), (1e-3, "µs", 1e-6), (1.0, "ms", 1e-3))
+
+
+def time_axis(ax, t_end):
+    """Label `ax`'s x axis as time with an SI prefix fitted to `t_end`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    t_end : float
+        Longest time shown [s].
+
+    Returns
+    -------
+    float
+        Seconds per axis unit: divide times [s] by it before plotting
+        (``1e-3`` for ms).
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()
+    >>> time_axis(ax, 2e-3), ax.get_xlabel()
+    (0.001, 'time $t$ [ms]')
+    """
+    unit, scale = "s", 1.0
+    for limit, prefix, factor in _TIME_PREFIXES:
+        if t_end < limit:
+            unit, scale = prefix, factor
+            break
+    ax.set_xlabel(f"time $t$ [{unit}]")
+    ax.set_xlim(0.0, t_end / scale)
+    return scale
+
+
+def value_axis(ax, values, unit, symbol):
+    """Label `ax`'s y axis ``symbol [unit]``, SI-prefixed to the values' size.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    values : array_like
+        The values to plot, in `unit`.
+    unit : str
+        Their unit; prefixes apply to the units of :func:`ee3002.glue.si`
+        (``mrad``, ``mm``, ``mV``...).
+    symbol : str
+        Mathtext of the quantity, e.g. ``"$\\theta_{2}$"``.
+
+    Returns
+    -------
+    float
+        Units per axis unit: divide the values by it before plotting.
+    """
+    from ee3002.glue import _PREFIXED, _PREFIXES
+
+    peak = float(np.max(np.abs(values))) if np.size(values) else 0.0
+    scale, prefix = 1.0, ""
+    if unit in _PREFIXED and peak > 0 and (peak < 0.5 or peak >= 5e3):
+        for factor, name in reversed(_PREFIXES):
+            if peak >= 0.5 * factor:
+                scale, prefix = factor, name
+                break
+    ax.set_ylabel(f"{symbol} [{prefix}{unit}]" if unit else symbol)
+    return scale
+
+
+def style_axes(ax):
+    """Grid, tick and label sizes of every figure (:data:`FONT_SIZE`).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    """
+    ax.grid(True, which="major", alpha=0.35)
+    ax.tick_params(labelsize=FONT_SIZE - 1)
+    ax.xaxis.label.set_size(FONT_SIZE)
+    ax.yaxis.label.set_size(FONT_SIZE)
+    ax.title.set_size(FONT_SIZE)
+
+
+def _tex(model, name):
+    """Mathtext of a signal or parameter symbol: ``$\\theta_{L}$``."""
+    from ee3002.printing import latex
+
+    item = model.signals.get(name) or model.parameters.get(name)
+    return f"${latex(item.symbol)}$"
+
+
+def _transform_tex(model, output, input):
+    from ee3002.derive import _transform
+    from ee3002.printing import latex
+
+    y = latex(_transform(model.signals[output].symbol))
+    u = latex(_transform(model.signals[input].symbol))
+    return f"${y}/{u}$"
+
+
+def _unit(unit):
+    return f" [{unit}]" if unit else ""
+
+
+def step_timepts(model, t_final=None, per_period=60, **params):
+    """Time points dense enough to draw every oscillation smoothly.
+
+    Parameters
+    ----------
+    model : ee3002.system.Model
+    t_final : float, optional
+        Duration [s]; defaults to ``model.t_final``.
+    per_period : int, optional
+        Samples per period of the fastest oscillating pole.
+    **params : float
+        Parameter values by name.
+
+    Returns
+    -------
+    numpy.ndarray
+        At least :data:`ee3002.system.N_TIMEPTS` points, at most 20001.
+    """
+    from ee3002.system import N_TIMEPTS
+
+    t_final = model.t_final if t_final is None else float(t_final)
+    a = model.ss_matrices(**params)[0]
+    freq = float(np.max(np.abs(np.linalg.eigvals(a).imag))) if a.size else 0.0
+    periods = t_final * freq / (2 * np.pi)
+    n = int(min(20001, max(N_TIMEPTS, np.ceil(per_period * periods) + 1)))
+    return np.linspace(0.0, t_final, n)
 
 
 def step_figure(model, output=None, input=None, amplitude=None, curves=None, t_final=None,
@@ -39,32 +224,57 @@ def step_figure(model, output=None, input=None, amplitude=None, curves=None, t_f
 
     Returns
     -------
-    matplotlib.figure.Figure
+    SVGFigure
+        Time axis with an SI prefix, the output's symbol and unit on the y
+        axis, sampled densely enough for the fastest oscillation
+        (:func:`step_timepts`).
     """
+    from ee3002.glue import si
+
     output = model._check_signal(output, "output")
     input = model._check_signal(input, "input")
     amplitude = model.step_amplitude if amplitude is None else amplitude
+    t_final = model.t_final if t_final is None else float(t_final)
     fig = _figure()
     ax = fig.add_subplot()
+    scale = time_axis(ax, t_final)
     from ee3002.explorer import split_curve
 
+    responses = []
     for label, overrides in (curves or {None: {}}).items():
         linear, changed = split_curve(overrides)
-        resp = model.step(output=output, input=input, amplitude=amplitude, t_final=t_final,
-                          linear=linear, **{**params, **changed})
-        ax.plot(resp.time, resp.outputs, label=label)
+        values = {**params, **changed}
+        resp = model.step(timepts=step_timepts(model, t_final, **values), output=output,
+                          input=input, amplitude=amplitude, linear=linear, **values)
+        responses.append((label, resp))
     out, inp = model.signals[output], model.signals[input]
-    ax.set_xlabel("time t [s]")
-    ax.set_ylabel(f"{out.name} [{out.unit}]")
-    ax.set_title(f"{model.title}: {output} after a {amplitude:g} {inp.unit} step in {input}")
-    ax.grid(True, alpha=0.3)
+    y_scale = value_axis(ax, np.concatenate([r.outputs for _, r in responses]), out.unit,
+                         _tex(model, output))
+    for label, resp in responses:
+        ax.plot(resp.time / scale, resp.outputs / y_scale, label=label)
+    ax.set_title(f"{model.title}: {_tex(model, output)} after a "
+                 f"{si(amplitude, inp.unit)} step in {_tex(model, input)}")
+    style_axes(ax)
     if curves:
-        ax.legend(loc="best")
+        ax.legend(loc="best", fontsize=FONT_SIZE - 2)
     return fig
 
 
+def _groups(points, tol=1e-6):
+    """Distinct points with their multiplicity."""
+    groups = []
+    for p in points:
+        for g in groups:
+            if abs(p - g[0]) <= tol * max(1.0, abs(g[0])):
+                g[1] += 1
+                break
+        else:
+            groups.append([complex(p), 1])
+    return [(complex(p), n) for p, n in groups]
+
+
 def pole_zero_figure(model, output=None, input=None, **params):
-    """Poles (x) and zeros (o) of one transfer function in the s-plane.
+    """Poles (×) and zeros (○) of one transfer function in the s-plane.
 
     Parameters
     ----------
@@ -77,23 +287,68 @@ def pole_zero_figure(model, output=None, input=None, **params):
 
     Returns
     -------
-    matplotlib.figure.Figure
+    SVGFigure
+        Markers never clipped; a pole or zero of multiplicity ``n > 1``
+        carries "×n"; when the magnitudes span more than two decades the
+        axes are symmetric-logarithmic (linear near 0), so poles decades
+        apart (the DC motor's -60 and -1.45e6 1/s) are both visible, and
+        every pole and zero is labelled with its value.
     """
+    from ee3002.glue import number
+
     g = model.tf(output, input, **params)
     poles, zeros = g.poles(), g.zeros()
-    fig = _figure(5.0, 3.6)
+    fig = _figure(5.6, 4.0)
     ax = fig.add_subplot()
-    ax.axhline(0, color="0.6", lw=0.8)
-    ax.axvline(0, color="0.6", lw=0.8)
-    ax.plot(poles.real, poles.imag, "x", ms=10, mew=2, label=f"poles ({len(poles)})")
-    if len(zeros):
-        ax.plot(zeros.real, zeros.imag, "o", ms=9, mfc="none", mew=2,
-                label=f"zeros ({len(zeros)})")
-    ax.set_xlabel("real part [1/s]")
-    ax.set_ylabel("imaginary part [rad/s]")
-    ax.set_title(f"{model.title}: poles and zeros of {g.output_labels[0]}/{g.input_labels[0]}")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best")
+    ax.axhline(0, color="0.5", lw=0.8, zorder=0)
+    ax.axvline(0, color="0.5", lw=0.8, zorder=0)
+    everything = np.concatenate([poles, zeros])
+    mags = np.abs(everything[np.abs(everything) > 0])
+    wide = mags.size > 1 and mags.max() / mags.min() > 100
+    for points, marker, name in ((poles, "x", "poles"), (zeros, "o", "zeros")):
+        if not len(points):
+            continue
+        groups = _groups(points)
+        xs = np.array([p.real for p, _ in groups])
+        ys = np.array([p.imag for p, _ in groups])
+        style = {"ms": 11, "mew": 2.2, "clip_on": False, "zorder": 3, "ls": "none"}
+        if marker == "o":
+            style["mfc"] = "none"
+        ax.plot(xs, ys, marker, label=f"{name} ({len(points)})", **style)
+        for (p, n), x, y in zip(groups, xs, ys):
+            text = (f"×{n}  " if n > 1 else "") + (number(p.real) if abs(p.imag) < 1e-12
+                                                  else f"{number(p.real)} ± j{number(abs(p.imag))}")
+            if wide or n > 1:
+                if y < 0 and any(abs(q.imag + y) < 1e-9 and q.imag > 0 for q, _ in groups):
+                    continue  # label the pair once
+                ax.annotate(text, (x, y), xytext=(6, 8), textcoords="offset points",
+                            fontsize=FONT_SIZE - 2, clip_on=False)
+    if wide:
+        lin = 10.0 ** np.floor(np.log10(float(mags.min())) - 1)
+        ax.set_xscale("symlog", linthresh=lin, linscale=0.4)
+        if np.any(np.abs(everything.imag) > 0):
+            ax.set_yscale("symlog", linthresh=lin, linscale=0.4)
+        top = int(np.ceil(np.log10(float(mags.max()))))
+        step = max(1, (top - int(np.log10(lin))) // 3)
+        decades = [10.0 ** k for k in range(top, int(np.log10(lin)), -step)]
+        if np.any(everything.real < 0):
+            ax.set_xticks(sorted([-d for d in decades] + [0.0]
+                                 + [d for d in decades if np.any(everything.real > 0)]))
+        note = f"symmetric log scale (linear for |value| < {number(lin)})"
+        ax.text(0.01, 0.01, note, transform=ax.transAxes, fontsize=FONT_SIZE - 4,
+                color="0.3", va="bottom")
+    ax.margins(0.15)
+    if not np.any(np.abs(everything.imag) > 0):
+        ax.set_ylim(-1.0, 1.0)          # all on the real axis
+        ax.set_yticks([0.0])
+    if not np.any(np.abs(everything) > 0):
+        ax.set_xlim(-1.0, 1.0)          # all at the origin
+    ax.set_xlabel(r"real part $\sigma$ [1/s]")
+    ax.set_ylabel(r"imaginary part $\omega$ [rad/s]")
+    ax.set_title(f"{model.title}: poles and zeros of "
+                 f"{_transform_tex(model, g.output_labels[0], g.input_labels[0])}")
+    style_axes(ax)
+    ax.legend(loc="best", fontsize=FONT_SIZE - 2)
     return fig
 
 
@@ -103,7 +358,8 @@ def _phase(g, omega, response):
     At low frequency ``G(jω) ~ K / (jω)^n`` with ``n`` the excess of poles
     over zeros at the origin, so the phase starts at ``-90 n`` degrees, plus
     180 when ``K < 0``; ``np.unwrap`` alone starts wherever ``np.angle``
-    happens to land (+180 for a double integrator instead of -180).
+    happens to land (+180 for a double integrator instead of -180).  The
+    tests check it against the sum of the zeros' and poles' angles.
     """
     tiny = 1e-9 * max(1.0, float(omega[0]))
     n = int(np.sum(np.abs(g.poles()) < tiny)) - int(np.sum(np.abs(g.zeros()) < tiny))
@@ -132,7 +388,9 @@ def bode_figure(model, pairs=None, omega=None, curves=None, **params):
 
     Returns
     -------
-    matplotlib.figure.Figure
+    SVGFigure
+        Magnitude (log scale) over the unwrapped phase in degrees, which
+        starts on the low-frequency branch (:func:`_phase`).
     """
     pairs = pairs or [(None, None)]
     curves = curves or {"": {}}
@@ -144,18 +402,21 @@ def bode_figure(model, pairs=None, omega=None, curves=None, **params):
         low, high = (poles.min(), poles.max()) if poles.size else (1.0, 1.0)
         omega = np.logspace(np.log10(low) - 2, np.log10(high) + 2, 2000)
     omega = np.asarray(omega, dtype=float)
-    fig = _figure(6.4, 5.0)
+    fig = _figure(6.4, 5.2)
     mag_ax, phase_ax = fig.subplots(2, 1, sharex=True)
     for label, g in systems:
         response = g(1j * omega)
-        name = f"{label}{g.output_labels[0]}/{g.input_labels[0]}"
+        name = f"{label}{_transform_tex(model, g.output_labels[0], g.input_labels[0])}"
         mag_ax.loglog(omega, np.abs(response), label=name)
         phase_ax.semilogx(omega, _phase(g, omega, response), label=name)
-    mag_ax.set_ylabel("magnitude |G(jω)|")
-    phase_ax.set_ylabel("phase [deg]")
-    phase_ax.set_xlabel("frequency ω [rad/s]")
+    mag_ax.set_ylabel(r"magnitude $|G(j\omega)|$")
+    phase_ax.set_ylabel(r"phase $\angle G(j\omega)$ [°]")
+    phase_ax.set_xlabel(r"frequency $\omega$ [rad/s]")
+    phase_ax.yaxis.set_major_locator(__import__("matplotlib.ticker", fromlist=["x"])
+                                     .MultipleLocator(90))
     mag_ax.set_title(f"{model.title}: frequency response")
     for ax in (mag_ax, phase_ax):
-        ax.grid(True, which="both", alpha=0.3)
-    mag_ax.legend(loc="best")
+        style_axes(ax)
+        ax.grid(True, which="both", alpha=0.25)
+    mag_ax.legend(loc="best", fontsize=FONT_SIZE - 2)
     return fig

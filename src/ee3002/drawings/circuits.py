@@ -88,9 +88,9 @@ def render(drawing):
         Sized at ``INCHES_PER_UNIT`` inch per schemdraw unit, axes hidden;
         the drawing itself is kept as ``fig.drawing``.
     """
-    from matplotlib.figure import Figure
+    from ee3002.plots import SVGFigure
 
-    fig = Figure(dpi=96)
+    fig = SVGFigure(dpi=96)
     ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
     drawing.draw(canvas=ax, show=False)
     box = drawing.get_bbox()

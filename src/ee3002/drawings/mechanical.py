@@ -42,9 +42,9 @@ def _sym(model, *names, sep=r"\,"):
 
 def _figure(model, width, height, xlim, ylim, description):
     """A blank, equal-aspect drawing area with the model's title."""
-    from matplotlib.figure import Figure
+    from ee3002.plots import SVGFigure
 
-    fig = Figure(figsize=(width, height), dpi=96)
+    fig = SVGFigure(figsize=(width, height), dpi=96)
     ax = fig.add_axes((0.01, 0.01, 0.98, 0.86))
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
@@ -395,10 +395,11 @@ def _disk(ax, x, half_height, width, label=None, label_y=None, y=0.0):
                 va="top", fontsize=FONT)
 
 
-def _rotation(ax, x, label, ry=0.45, offset=0.1, y=0.0):
+def _rotation(ax, x, label, ry=0.45, offset=0.1, y=0.0, reverse=False):
     """Rotation about a horizontal shaft: an elliptical arrow around it,
-    drawn counterclockwise as seen from the right."""
-    arc_arrow(ax, (x, y), 0.12, 200, 520, ry=ry)
+    drawn counterclockwise as seen from the right (clockwise with
+    `reverse`)."""
+    arc_arrow(ax, (x, y), 0.12, *((520, 200) if reverse else (200, 520)), ry=ry)
     ax.text(x, y + ry + offset, label, ha="center", va="bottom", fontsize=FONT)
 
 
@@ -471,12 +472,15 @@ def gear_motor(model):
     """
     from matplotlib.patches import Rectangle
 
-    fig, ax = _figure(model, 6.8, 3.7, (-1.8, 5.25), (-2.5, 1.2),
+    fig, ax = _figure(model, 6.8, 4.0, (-1.8, 5.25), (-2.6, 1.2),
                       "DC gear motor seen from the side: the motor, driven by the armature "
                       "voltage va, turns its rotor of inertia Jm with bearing friction b by "
                       "the angle theta_m; a small gear on the motor shaft meshes with a gear "
                       "N times larger on the load shaft, so the load of inertia JL, with "
-                      "friction bL, turns by theta_L = theta_m / N.")
+                      "friction bL, turns by theta_L = theta_m / N. The mesh reverses the "
+                      "sense of rotation, so the positive directions of theta_m and theta_L "
+                      "are drawn opposite ways: with them the model's theta_m = N theta_L "
+                      "holds with a plus sign.")
     y_load = -1.2       # load shaft: gear radii 0.3 and 0.9 (drawn ratio 3:1)
     # motor housing and the armature voltage
     ax.add_patch(Rectangle((-1.2, -0.45), 0.8, 0.9, facecolor="0.88", edgecolor=INK, lw=LW,
@@ -500,7 +504,14 @@ def gear_motor(model):
     note(ax, 2.75, 0.82, "gears", ha="center", va="bottom")
     ax.plot([2.9, 5.0], [y_load, y_load], color=INK, lw=3.0, solid_capstyle="butt", zorder=2)
     _bearing(ax, 3.55, y_load, _sym(model, "bL"), label_side=1)
-    _rotation(ax, 4.0, _sym(model, "theta_load"), ry=0.3, offset=0.06, y=y_load)
+    # An external mesh turns the load the other way: its positive direction
+    # is drawn reversed, the convention in which the model's theta_m = N theta_L.
+    _rotation(ax, 4.0, _sym(model, "theta_load"), ry=0.3, offset=0.06, y=y_load,
+              reverse=True)
+    note(ax, -1.7, -2.1, "positive " + _sym(model, "theta_motor") + " and "
+         + _sym(model, "theta_load") + " drawn opposite ways,\nas the mesh turns them: "
+         + _sym(model, "theta_motor") + "$\\,=\\,$" + _sym(model, "N") + "$\\,$"
+         + _sym(model, "theta_load"), fontsize=12, color=INK, va="center")
     _disk(ax, 4.7, 0.6, 0.3, _sym(model, "JL"), y=y_load)
     note(ax, 4.7, y_load - 1.02, "load", ha="center", va="top")
     return fig
