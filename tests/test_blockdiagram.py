@@ -150,7 +150,7 @@ def test_drawing_and_interconnect_have_the_same_blocks_and_wiring(name):
     texts = [t.get_text() for t in fig.findobj(__import__("matplotlib.text").text.Text)]
     for block, tex in fig.blocks.items():
         if diagram.block(block).kind != "sum":
-            assert f"${tex}$" in texts, (block, tex)
+            assert "$" + tex.replace(r"\frac", r"\dfrac") + "$" in texts, (block, tex)
     assert fig.get_label().startswith("Block diagram of")
     assert fig.caption.startswith("Block diagram of")
     svg = fig._repr_svg_()

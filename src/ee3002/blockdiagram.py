@@ -92,7 +92,7 @@ class Block:
     flip: bool = False
 
 
-@dataclass
+@dataclass(repr=False)
 class Diagram:
     """A block diagram: blocks wired by signal name.
 
@@ -122,6 +122,14 @@ class Diagram:
     values: dict
     labels: dict = field(default_factory=dict)
     title: str = ""
+
+    def __repr__(self):
+        return (f"<ee3002 block diagram {self.name!r}: {len(self.blocks)} blocks, "
+                f"inputs {', '.join(self.inputs)}, outputs {', '.join(self.outputs)}>")
+
+    def _repr_svg_(self):
+        """A notebook shows a diagram as its drawing (:func:`draw`)."""
+        return draw(self).to_svg()
 
     def block(self, name):
         """The block called `name`."""
@@ -557,13 +565,13 @@ def cruise_control_loop(model, **params):
 
 # ----------------------------------------------------------------- drawing
 #: Grid spacing of the drawing [schemdraw units] along and across the path.
-DX, DY = 2.7, 1.9
+DX, DY = 2.5, 1.9
 #: Block size and summing-junction radius [schemdraw units].
-BOX_W, BOX_H, SUM_R = 1.45, 1.0, 0.32
+BOX_W, BOX_H, SUM_R = 1.3, 1.5, 0.32
 #: Length of the arrows of external inputs and outputs [schemdraw units].
 LEAD = 1.5
 #: Label size [pt]: about 11 px when the figure is shown 360 px wide.
-FONT = 16
+FONT = 17
 #: Drawing scale [inch per schemdraw unit].
 INCHES_PER_UNIT = 0.45
 
@@ -619,8 +627,9 @@ def draw(diagram):
             drawn[b.name] = "+"
         else:
             tex = _label_tex(diagram, b)
+            # \dfrac: full-size fractions, legible on a phone
             d += dsp.Box(w=width, h=BOX_H).at((x, y)).anchor("center").label(
-                f"${tex}$", loc="center", fontsize=FONT)
+                "$" + tex.replace(r"\frac", r"\dfrac") + "$", loc="center", fontsize=FONT)
             drawn[b.name] = tex
 
     def label(xy, text, **kw):
