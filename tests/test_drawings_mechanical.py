@@ -100,3 +100,34 @@ def test_backend_untouched():
     backend = matplotlib.get_backend()
     mechanical.pendulum(ee3002.model("pendulum"))
     assert matplotlib.get_backend() == backend
+
+
+def test_gear_sketch_states_the_sign_convention():
+    """An external mesh reverses the sense of rotation: the sketch draws the
+    positive directions of theta_m and theta_L opposite ways and says that
+    with them theta_m = N theta_L, the model's equation."""
+    import numpy as np
+    from matplotlib.patches import FancyArrowPatch
+
+    from ee3002.drawings import mechanical
+
+    gear = ee3002.model("gear_motor")
+    fig = mechanical.gear_motor(gear)
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert any("opposite ways" in t and r"$\theta_{m}$$\,=\,$$N$$\,$$\theta_{L}$" in t
+               for t in texts)
+    assert "opposite ways" in fig.get_label() and "θm = N θL" in fig.get_label()
+    # the two rotation arrows: elliptical arcs about the motor and load shafts
+    arcs = [p for p in fig.axes[0].patches if isinstance(p, FancyArrowPatch)
+            and p.get_path().vertices.shape[0] > 10]
+    def sense(patch):
+        v = patch.get_path().vertices
+        c = v.mean(axis=0)
+        a = np.unwrap(np.arctan2(v[:, 1] - c[1], v[:, 0] - c[0]))
+        return np.sign(a[-1] - a[0])
+    senses = sorted({sense(p) for p in arcs})
+    assert senses == [-1.0, 1.0]
+    # the model keeps theta_m = N theta_L
+    eq = gear.equations[3]
+    assert eq.lhs == gear.symbols["theta_motor"] and \
+        eq.rhs == gear.symbols["N"] * gear.symbols["theta_load"]

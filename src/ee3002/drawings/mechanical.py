@@ -282,9 +282,9 @@ def pendulum(model, angle=30.0):
 
     fig, ax = _figure(model, 4.0, 4.2, (-0.85, 1.1), (-1.45, 0.3),
                       "Pendulum: a point mass m hangs from a pivot on a massless rod of "
-                      "length l; theta is the angle from the downward vertical, counted "
+                      "length l; θ is the angle from the downward vertical, counted "
                       "counterclockwise; the torque Tc acts at the pivot in the direction of "
-                      "theta and the weight m g pulls the mass down.")
+                      "θ and the weight m g pulls the mass down.")
     ground(ax, (-0.45, 0.12), (0.45, 0.12), side=1)
     ax.plot([0, 0], [0, 0.12], color=INK, lw=LW)
     a = np.radians(angle)
@@ -308,7 +308,7 @@ def pendulum(model, angle=30.0):
 
 
 def satellite(model, angle=20.0):
-    """Satellite with a thruster at arm `d`, attitude `theta`, disturbance `Md`.
+    """Satellite with a thruster at arm `d`, attitude `θ`, disturbance `Md`.
 
     Parameters
     ----------
@@ -329,7 +329,7 @@ def satellite(model, angle=20.0):
 
     fig, ax = _figure(model, 6.0, 3.3, (-2.3, 2.75), (-1.4, 1.15),
                       "Satellite seen along its rotation axis: a body of inertia I with two "
-                      "solar panels, turned by the attitude angle theta from an inertial "
+                      "solar panels, turned by the attitude angle θ from an inertial "
                       "reference line; a thruster at distance d from the centre of mass "
                       "pushes with force Fc, and the disturbance moment Md acts on the body.")
     a = np.radians(angle)
@@ -420,7 +420,7 @@ def disk_drive(model):
     fig, ax = _figure(model, 6.6, 2.9, (-1.75, 4.45), (-1.15, 1.15),
                       "Flexible read head seen from the side: the motor inertia I1, turned by "
                       "the torques Mc and Md, is coupled to the head inertia I2 by a "
-                      "torsional spring k and damper b in parallel; theta1 and theta2 are "
+                      "torsional spring k and damper b in parallel; θ1 and θ2 are "
                       "their angles.")
     ax.plot([-1.65, 4.35], [0, 0], color=MUTED, lw=0.9, ls=(0, (8, 3, 2, 3)))
     for x0, x1 in ((-1.5, -0.15), (3.35, 4.1)):
@@ -475,11 +475,11 @@ def gear_motor(model):
     fig, ax = _figure(model, 6.8, 4.0, (-1.8, 5.25), (-2.6, 1.2),
                       "DC gear motor seen from the side: the motor, driven by the armature "
                       "voltage va, turns its rotor of inertia Jm with bearing friction b by "
-                      "the angle theta_m; a small gear on the motor shaft meshes with a gear "
+                      "the angle θm; a small gear on the motor shaft meshes with a gear "
                       "N times larger on the load shaft, so the load of inertia JL, with "
-                      "friction bL, turns by theta_L = theta_m / N. The mesh reverses the "
-                      "sense of rotation, so the positive directions of theta_m and theta_L "
-                      "are drawn opposite ways: with them the model's theta_m = N theta_L "
+                      "friction bL, turns by θL = θm / N. The mesh reverses the "
+                      "sense of rotation, so the positive directions of θm and θL "
+                      "are drawn opposite ways: with them the model's θm = N θL "
                       "holds with a plus sign.")
     y_load = -1.2       # load shaft: gear radii 0.3 and 0.9 (drawn ratio 3:1)
     # motor housing and the armature voltage
