@@ -157,17 +157,18 @@ class Diagram:
     def alt(self):
         """Alt text: every block and where its output goes."""
         parts = []
+        rank = {p.symbol: k for k, p in enumerate(self.model.parameters.values())}
         for b in self.blocks:
             ins = " and ".join(_plain(self, s) for s in b.inputs)
             if b.kind == "gain":
-                what = f"multiplies {ins} by {_plain_expr(b.value)}"
+                what = f"multiplies {ins} by {_plain_expr(b.value, rank)}"
             elif b.kind == "integrator":
                 what = f"integrates {ins}"
             elif b.kind == "sum":
                 what = "adds " + " and ".join(("minus " if sign == "-" else "") + _plain(self, s)
                                               for s, sign in zip(b.inputs, b.signs))
             else:
-                what = f"computes {_plain_expr(b.value.subs(U, sp.Symbol(ins)))}"
+                what = f"computes {_plain_expr(b.value.subs(U, sp.Symbol(ins)), rank)}"
             parts.append(f"a block that {what}, giving {_plain(self, b.output)}")
         return (f"Block diagram of {self.title}: " + "; ".join(parts) + ". Outputs: "
                 + ", ".join(_plain(self, s) for s in self.outputs) + ".")
@@ -188,14 +189,22 @@ def _plain(diagram, signal):
     return signal.replace("_", " ")
 
 
-def _plain_expr(expr):
-    """An expression in plain text for alt text: ``1/(m l²)``."""
+def _plain_expr(expr, rank=None):
+    """An expression in plain text for alt text: ``1/(m l²)``, factors in
+    the model's parameter order (`rank`)."""
     import re
 
-    from ee3002.printing import symbol_parts
+    from ee3002.printing import _arrange, symbol_parts
 
+    num, den = sp.fraction(sp.together(expr))
+    if den != 1 and not num.has(U) and not any(isinstance(a, sp.Function)
+                                               for a in num.atoms(sp.Function)):
+        bottom = _plain_expr(den, rank)
+        bottom = f"({bottom})" if isinstance(den, (sp.Mul, sp.Add)) else bottom
+        return f"{_plain_expr(num, rank)}/{bottom}"
+    expr = _arrange(expr, rank or {})
     names = {sym: sp.Symbol("".join(symbol_parts(sym))) for sym in expr.free_symbols}
-    text = sp.sstr(expr.xreplace(names))
+    text = sp.sstr(expr.xreplace(names), order="none")
     text = re.sub(r"\*\*2\b", "²", text).replace("*", " ")
     return text.replace("-", "−")
 
@@ -699,25 +708,13 @@ def draw(diagram):
 
 
 def _render(drawing, diagram, wires, drawn):
-    from ee3002.plots import SVGFigure
+    from ee3002.drawings.circuits import render
 
-    margin = 0.25
-    fig = SVGFigure(dpi=96)
-    ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
-    drawing.draw(canvas=ax, show=False)
-    box = drawing.get_bbox()
-    x0, x1 = box.xmin - margin, box.xmax + margin
-    y0, y1 = box.ymin - margin, box.ymax + margin
-    ax.set_xlim(x0, x1)
-    ax.set_ylim(y0, y1)
-    ax.set_aspect("equal")
-    ax.set_axis_off()
-    fig.set_size_inches(INCHES_PER_UNIT * (x1 - x0), INCHES_PER_UNIT * (y1 - y0))
+    fig = render(drawing, inches_per_unit=INCHES_PER_UNIT, margin=0.25)
     fig.set_label(diagram.alt)
     fig.caption = diagram.caption
     fig.wires = wires
     fig.blocks = drawn
-    fig.drawing = drawing
     return fig
 
 

@@ -74,18 +74,22 @@ def _drawing():
     return drawing
 
 
-def render(drawing):
+def render(drawing, inches_per_unit=None, margin=None):
     """Render a schemdraw drawing onto a figure not registered with pyplot.
 
     Parameters
     ----------
     drawing : schemdraw.Drawing
         A finished drawing.
+    inches_per_unit, margin : float, optional
+        Scale [inch per schemdraw unit] and white space [schemdraw units];
+        default :data:`INCHES_PER_UNIT` and :data:`MARGIN`.
 
     Returns
     -------
     matplotlib.figure.Figure
-        Sized at ``INCHES_PER_UNIT`` inch per schemdraw unit, axes hidden;
+        An :class:`ee3002.plots.SVGFigure` sized at `inches_per_unit`
+        inch per schemdraw unit, axes hidden;
         the drawing itself is kept as ``fig.drawing``.
     """
     from ee3002.plots import SVGFigure
@@ -93,14 +97,16 @@ def render(drawing):
     fig = SVGFigure(dpi=96)
     ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
     drawing.draw(canvas=ax, show=False)
+    scale = INCHES_PER_UNIT if inches_per_unit is None else inches_per_unit
+    margin = MARGIN if margin is None else margin
     box = drawing.get_bbox()
-    x0, x1 = box.xmin - MARGIN, box.xmax + MARGIN
-    y0, y1 = box.ymin - MARGIN, box.ymax + MARGIN
+    x0, x1 = box.xmin - margin, box.xmax + margin
+    y0, y1 = box.ymin - margin, box.ymax + margin
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
     ax.set_axis_off()
-    fig.set_size_inches(INCHES_PER_UNIT * (x1 - x0), INCHES_PER_UNIT * (y1 - y0))
+    fig.set_size_inches(scale * (x1 - x0), scale * (y1 - y0))
     fig.drawing = drawing
     return fig
 
