@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["step_figure", "pole_zero_figure", "bode_figure", "SVGFigure", "new_figure",
-           "FONT_SIZE"]
+           "time_axis", "value_axis", "style_axes", "step_timepts", "symbol_label", "FONT_SIZE"]
 
 #: Base font size of every figure [pt]: a 6.4-inch figure shown 360 px wide
 #: (a phone) keeps tick labels near 8 px and labels near 10 px.
@@ -154,12 +154,45 @@ def style_axes(ax):
     ax.title.set_size(FONT_SIZE)
 
 
-def _tex(model, name):
-    """Mathtext of a signal or parameter symbol: ``$\\theta_{L}$``."""
+def symbol_label(model, name, unit=False):
+    """Mathtext of a model's signal or parameter, for labels and legends.
+
+    Parameters
+    ----------
+    model : ee3002.system.Model
+    name : str
+        Signal or parameter name (``"omega_load"``).
+    unit : bool, optional
+        Append `` [unit]``.
+
+    Returns
+    -------
+    str
+        E.g. ``"$\\omega_{L}$ [rad/s]"``.
+
+    Raises
+    ------
+    ValueError
+        For a name the model does not have.
+
+    Examples
+    --------
+    >>> import ee3002
+    >>> print(symbol_label(ee3002.model("gear_motor"), "omega_load", unit=True))
+    $\\omega_{L}$ [rad/s]
+    """
     from ee3002.printing import latex
 
     item = model.signals.get(name) or model.parameters.get(name)
-    return f"${latex(item.symbol)}$"
+    if item is None:
+        raise ValueError(f"model {model.name!r} has no signal or parameter {name!r}; it "
+                         f"has: {', '.join([*model.signals, *model.parameters])}")
+    text = f"${latex(item.symbol)}$"
+    return text + _unit(item.unit) if unit else text
+
+
+def _tex(model, name):
+    return symbol_label(model, name)
 
 
 def _transform_tex(model, output, input):
