@@ -74,13 +74,18 @@ def _drawing():
     return drawing
 
 
-def render(drawing, inches_per_unit=None, margin=None):
+def render(drawing, alt=None, inches_per_unit=None, margin=None):
     """Render a schemdraw drawing onto a figure not registered with pyplot.
 
     Parameters
     ----------
     drawing : schemdraw.Drawing
         A finished drawing.
+    alt : str, optional
+        A one-sentence description of the picture for readers who cannot
+        see it, kept as the figure's label (``fig.get_label()``), as the
+        mechanical sketches do.  The book's alt text itself is the
+        notebook cell's ``mystnb.image.alt`` metadata.
     inches_per_unit, margin : float, optional
         Scale [inch per schemdraw unit] and white space [schemdraw units];
         default :data:`INCHES_PER_UNIT` and :data:`MARGIN`.
@@ -108,6 +113,8 @@ def render(drawing, inches_per_unit=None, margin=None):
     ax.set_axis_off()
     fig.set_size_inches(scale * (x1 - x0), scale * (y1 - y0))
     fig.drawing = drawing
+    if alt:
+        fig.set_label(alt)
     return fig
 
 
