@@ -130,7 +130,7 @@ def test_response_figure_draws_every_response():
 CRUISE = ee3002.model("cruise_control")
 DIAGRAMS = {
     "pendulum": lambda: bd.pendulum_diagram(PENDULUM),
-    "pendulum_linear": lambda: bd.pendulum_diagram(PENDULUM, linear=True),
+    "pendulum_nonlinear": lambda: bd.pendulum_diagram(PENDULUM, linear=False),
     "satellite": lambda: bd.satellite_diagram(SATELLITE),
     "cruise_control": lambda: bd.cruise_control_diagram(CRUISE),
 }
@@ -158,7 +158,8 @@ def test_drawing_and_interconnect_have_the_same_blocks_and_wiring(name):
 
 
 def test_block_labels_are_the_models_symbols():
-    fig = bd.draw(bd.pendulum_diagram(PENDULUM))
+    fig = bd.draw(bd.pendulum_diagram(PENDULUM, linear=False))
+    assert bd.draw(bd.pendulum_diagram(PENDULUM)).blocks["gravity"] == r"-\frac{g}{l}"
     assert fig.blocks["input_gain"] == r"\frac{1}{m l^{2}}"
     assert fig.blocks["integrator_1"] == r"\frac{1}{s}"
     assert fig.blocks["gravity"] == r"-\frac{g}{l} \sin{\left(\cdot \right)}"

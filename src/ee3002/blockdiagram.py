@@ -260,7 +260,7 @@ def _signal_labels(model, *names):
 
 
 # ----------------------------------------------------------------- diagrams
-def pendulum_diagram(model, linear=False, **params):
+def pendulum_diagram(model, linear=True, **params):
     """The pendulum as two integrators in a loop (the slide's Simulink model).
 
     ::
@@ -274,9 +274,9 @@ def pendulum_diagram(model, linear=False, **params):
     model : ee3002.system.Model or str
         The ``pendulum`` model (or its name).
     linear : bool, optional
-        ``True``: the feedback block is the gain ``-(g/l)``, the
-        linearisation about theta = 0; ``False`` (default): the
-        nonlinearity ``-(g/l) sin(theta)``.
+        ``True`` (default, the slide's loop for theta'' = -9.81 theta + 1):
+        the feedback block is the gain ``-(g/l)``, the linearisation about
+        theta = 0; ``False``: the nonlinearity ``-(g/l) sin(theta)``.
     **params : float
         ``m`` [kg], ``l`` [m], ``g`` [m/s²]; the model's defaults fill the
         rest.
