@@ -49,10 +49,10 @@ def test_disk_drive_flexible_mode():
     assert n["dc_gain"].text == "∞" and "(×2)" in n["poles"].text
 
 
-def test_second_order_overshoot_against_the_closed_form():
-    """Quarter car with the wheel made rigid is not available; use the DC
-    motor's speed with La: two real poles, no overshoot, and the bridged
-    tee's exact final value 1 V."""
+def test_final_values_against_closed_forms():
+    """The bridged tee passes DC (final value 1 V); the DC motor's speed
+    settles at Kt/(b Ra + Kt Ke) rad/s per volt without overshoot (two
+    real poles)."""
     tee = ee3002.model("bridged_tee")
     n = glue.numbers("tee", tee, glue=False)
     assert n["final"].value == pytest.approx(1.0)
