@@ -14,7 +14,10 @@ def test_step_figure_axes_are_typeset_and_prefixed():
     assert ax.get_ylabel() == r"$\theta_{2}$ [µrad]"
     assert "$M_{c}$" in ax.get_title() and "1.00 mN·m" in ax.get_title()
     t = ax.lines[0].get_xdata()
-    assert t[-1] == pytest.approx(2.0)        # 2e-3 s shown as 2 ms
+    assert 2.0 <= t[-1] < 2.002               # 2e-3 s shown as 2 ms (grid: dt a power of 2)
+    assert ax.get_xlim() == (0.0, 2.0)
+    dt = np.diff(t * 1e-3)
+    assert np.all(dt == dt[0]) and np.log2(dt[0]) == np.round(np.log2(dt[0]))
     ref = ee3002.model("disk_drive").step(timepts=t * 1e-3, amplitude=1e-3)
     np.testing.assert_allclose(ax.lines[0].get_ydata(), ref.outputs * 1e6, rtol=1e-12)
     assert "theta" not in ax.get_ylabel().replace(r"\theta", "")

@@ -183,8 +183,9 @@ def numbers(name_prefix, model, output=None, input=None, amplitude=None, glue=Tr
     Numbers
         ``{key: Quantity}``.  Always: ``poles`` (complex array, unit
         1/s), ``dc_gain`` (output unit per input unit; ``inf`` for an
-        integrator), ``amplitude``, ``peak`` and ``peak_time`` (largest
-        ``|y|`` over ``model.t_final``, in the output's unit and s).  For a
+        integrator), ``amplitude``, ``peak`` and ``peak_time`` (the first
+        largest ``|y|`` over ``model.t_final``, in the output's unit and
+        s).  For a
         stable response with a finite DC gain also ``final``,
         ``overshoot`` [%], ``rise_time`` (10–90 %) and ``settling_time``
         (2 % band) [s], from :func:`control.step_info`.  With a real
@@ -221,13 +222,13 @@ def numbers(name_prefix, model, output=None, input=None, amplitude=None, glue=Tr
     result["dc_gain"] = Quantity(dc if dc_finite else math.inf, gain_unit,
                                  f"{number(dc)} {gain_unit}" if dc_finite else "∞")
     result["amplitude"] = Quantity(amplitude, in_unit, si(amplitude, in_unit))
-    timepts = step_timepts(model, **params)
-    if len(timepts) < 20001:
-        timepts = np.linspace(0.0, timepts[-1], 20001)
+    timepts = step_timepts(model, min_points=10001, **params)
     resp = model.step(timepts=timepts, output=output, input=input, amplitude=amplitude,
                       **params)
     y = np.asarray(resp.outputs, dtype=float)
-    k = int(np.argmax(np.abs(y)))
+    # the first sample within 1e-6 of the largest |y| (an undamped response
+    # repeats its peak: the first one is the one pages quote)
+    k = int(np.argmax(np.abs(y) >= (1 - 1e-6) * np.max(np.abs(y))))
     result["peak"] = Quantity(float(y[k]), out_unit, si(y[k], out_unit))
     result["peak_time"] = Quantity(float(timepts[k]), "s", si(timepts[k], "s"))
     stable = poles.size == 0 or bool(np.all(poles.real < 0))

@@ -208,32 +208,45 @@ def _unit(unit):
     return f" [{unit}]" if unit else ""
 
 
-def step_timepts(model, t_final=None, per_period=60, **params):
+def step_timepts(model, t_final=None, per_period=60, min_points=None, **params):
     """Time points dense enough to draw every oscillation smoothly.
+
+    The spacing is a power of two [s], so that every sample ``k dt`` is
+    exact and the grid is exactly uniform: :meth:`ee3002.system.Model.step`
+    then takes its fast route (one matrix exponential; a ``linspace`` grid
+    of 20001 points fails its uniformity test by rounding and costs 20000
+    exponentials, 36 s against 0.1 s, measured on the cruise control).
 
     Parameters
     ----------
     model : ee3002.system.Model
     t_final : float, optional
-        Duration [s]; defaults to ``model.t_final``.
+        Duration [s]; defaults to ``model.t_final``.  The grid ends at or
+        just past it.
     per_period : int, optional
         Samples per period of the fastest oscillating pole.
+    min_points : int, optional
+        At least this many points; default :data:`ee3002.system.N_TIMEPTS`.
     **params : float
         Parameter values by name.
 
     Returns
     -------
     numpy.ndarray
-        At least :data:`ee3002.system.N_TIMEPTS` points, at most 20001.
+        ``dt * arange(n)``, about `min_points` to 20001 points.
     """
     from ee3002.system import N_TIMEPTS
 
     t_final = model.t_final if t_final is None else float(t_final)
     a = model.ss_matrices(**params)[0]
     freq = float(np.max(np.abs(np.linalg.eigvals(a).imag))) if a.size else 0.0
-    periods = t_final * freq / (2 * np.pi)
-    n = int(min(20001, max(N_TIMEPTS, np.ceil(per_period * periods) + 1)))
-    return np.linspace(0.0, t_final, n)
+    wanted = t_final / ((min_points or N_TIMEPTS) - 1)
+    if freq > 0:
+        wanted = min(wanted, 2 * np.pi / freq / per_period)
+    dt = 2.0 ** np.floor(np.log2(wanted))
+    while np.ceil(t_final / dt) + 1 > 20001:
+        dt *= 2.0
+    return dt * np.arange(int(np.ceil(t_final / dt)) + 1)
 
 
 def step_figure(model, output=None, input=None, amplitude=None, curves=None, t_final=None,
