@@ -42,9 +42,9 @@ def _sym(model, *names, sep=r"\,"):
 
 def _figure(model, width, height, xlim, ylim, description):
     """A blank, equal-aspect drawing area with the model's title."""
-    from matplotlib.figure import Figure
+    from ee3002.plots import SVGFigure
 
-    fig = Figure(figsize=(width, height), dpi=96)
+    fig = SVGFigure(figsize=(width, height), dpi=96)
     ax = fig.add_axes((0.01, 0.01, 0.98, 0.86))
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
@@ -282,9 +282,9 @@ def pendulum(model, angle=30.0):
 
     fig, ax = _figure(model, 4.0, 4.2, (-0.85, 1.1), (-1.45, 0.3),
                       "Pendulum: a point mass m hangs from a pivot on a massless rod of "
-                      "length l; theta is the angle from the downward vertical, counted "
+                      "length l; θ is the angle from the downward vertical, counted "
                       "counterclockwise; the torque Tc acts at the pivot in the direction of "
-                      "theta and the weight m g pulls the mass down.")
+                      "θ and the weight m g pulls the mass down.")
     ground(ax, (-0.45, 0.12), (0.45, 0.12), side=1)
     ax.plot([0, 0], [0, 0.12], color=INK, lw=LW)
     a = np.radians(angle)
@@ -308,7 +308,7 @@ def pendulum(model, angle=30.0):
 
 
 def satellite(model, angle=20.0):
-    """Satellite with a thruster at arm `d`, attitude `theta`, disturbance `Md`.
+    """Satellite with a thruster at arm `d`, attitude `θ`, disturbance `Md`.
 
     Parameters
     ----------
@@ -329,7 +329,7 @@ def satellite(model, angle=20.0):
 
     fig, ax = _figure(model, 6.0, 3.3, (-2.3, 2.75), (-1.4, 1.15),
                       "Satellite seen along its rotation axis: a body of inertia I with two "
-                      "solar panels, turned by the attitude angle theta from an inertial "
+                      "solar panels, turned by the attitude angle θ from an inertial "
                       "reference line; a thruster at distance d from the centre of mass "
                       "pushes with force Fc, and the disturbance moment Md acts on the body.")
     a = np.radians(angle)
@@ -395,10 +395,11 @@ def _disk(ax, x, half_height, width, label=None, label_y=None, y=0.0):
                 va="top", fontsize=FONT)
 
 
-def _rotation(ax, x, label, ry=0.45, offset=0.1, y=0.0):
+def _rotation(ax, x, label, ry=0.45, offset=0.1, y=0.0, reverse=False):
     """Rotation about a horizontal shaft: an elliptical arrow around it,
-    drawn counterclockwise as seen from the right."""
-    arc_arrow(ax, (x, y), 0.12, 200, 520, ry=ry)
+    drawn counterclockwise as seen from the right (clockwise with
+    `reverse`)."""
+    arc_arrow(ax, (x, y), 0.12, *((520, 200) if reverse else (200, 520)), ry=ry)
     ax.text(x, y + ry + offset, label, ha="center", va="bottom", fontsize=FONT)
 
 
@@ -419,7 +420,7 @@ def disk_drive(model):
     fig, ax = _figure(model, 6.6, 2.9, (-1.75, 4.45), (-1.15, 1.15),
                       "Flexible read head seen from the side: the motor inertia I1, turned by "
                       "the torques Mc and Md, is coupled to the head inertia I2 by a "
-                      "torsional spring k and damper b in parallel; theta1 and theta2 are "
+                      "torsional spring k and damper b in parallel; θ1 and θ2 are "
                       "their angles.")
     ax.plot([-1.65, 4.35], [0, 0], color=MUTED, lw=0.9, ls=(0, (8, 3, 2, 3)))
     for x0, x1 in ((-1.5, -0.15), (3.35, 4.1)):
@@ -471,12 +472,15 @@ def gear_motor(model):
     """
     from matplotlib.patches import Rectangle
 
-    fig, ax = _figure(model, 6.8, 3.7, (-1.8, 5.25), (-2.5, 1.2),
+    fig, ax = _figure(model, 6.8, 4.0, (-1.8, 5.25), (-2.6, 1.2),
                       "DC gear motor seen from the side: the motor, driven by the armature "
                       "voltage va, turns its rotor of inertia Jm with bearing friction b by "
-                      "the angle theta_m; a small gear on the motor shaft meshes with a gear "
+                      "the angle θm; a small gear on the motor shaft meshes with a gear "
                       "N times larger on the load shaft, so the load of inertia JL, with "
-                      "friction bL, turns by theta_L = theta_m / N.")
+                      "friction bL, turns by θL = θm / N. The mesh reverses the "
+                      "sense of rotation, so the positive directions of θm and θL "
+                      "are drawn opposite ways: with them the model's θm = N θL "
+                      "holds with a plus sign.")
     y_load = -1.2       # load shaft: gear radii 0.3 and 0.9 (drawn ratio 3:1)
     # motor housing and the armature voltage
     ax.add_patch(Rectangle((-1.2, -0.45), 0.8, 0.9, facecolor="0.88", edgecolor=INK, lw=LW,
@@ -500,7 +504,14 @@ def gear_motor(model):
     note(ax, 2.75, 0.82, "gears", ha="center", va="bottom")
     ax.plot([2.9, 5.0], [y_load, y_load], color=INK, lw=3.0, solid_capstyle="butt", zorder=2)
     _bearing(ax, 3.55, y_load, _sym(model, "bL"), label_side=1)
-    _rotation(ax, 4.0, _sym(model, "theta_load"), ry=0.3, offset=0.06, y=y_load)
+    # An external mesh turns the load the other way: its positive direction
+    # is drawn reversed, the convention in which the model's theta_m = N theta_L.
+    _rotation(ax, 4.0, _sym(model, "theta_load"), ry=0.3, offset=0.06, y=y_load,
+              reverse=True)
+    note(ax, -1.7, -2.1, "positive " + _sym(model, "theta_motor") + " and "
+         + _sym(model, "theta_load") + " drawn opposite ways,\nas the mesh turns them: "
+         + _sym(model, "theta_motor") + "$\\,=\\,$" + _sym(model, "N") + "$\\,$"
+         + _sym(model, "theta_load"), fontsize=12, color=INK, va="center")
     _disk(ax, 4.7, 0.6, 0.3, _sym(model, "JL"), y=y_load)
     note(ax, 4.7, y_load - 1.02, "load", ha="center", va="top")
     return fig
