@@ -1,0 +1,121 @@
+"""The notebook pages show what teaches: few visible code lines, answers inside solutions.
+
+Counted from the cell tags, as the book renders them (myst-nb): a code cell
+tagged ``remove-input``, ``remove-cell``, ``hide-input`` or ``hide-cell``
+shows no code on the page (hidden cells are collapsed), and a code cell
+between ``solution-start`` and ``solution-end`` sits in a closed dropdown.
+Every other code line is visible. Issue 10 sets the goal: at most 60 visible
+code lines on a page, the median page at most 40.
+"""
+
+import json
+import re
+import statistics
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+HIDING_TAGS = {"remove-input", "remove-cell", "hide-input", "hide-cell"}
+REMOVED_TAGS = {"remove-input", "remove-cell"}
+
+
+def cells(path):
+    return json.loads(path.read_text())["cells"]
+
+
+def source(cell):
+    return "".join(cell["source"])
+
+
+def tags(cell):
+    return set(cell.get("metadata", {}).get("tags", []))
+
+
+def in_solution(path):
+    """For each cell, whether it lies inside a gated solution (solution-start ... solution-end)."""
+    inside, flags = False, []
+    for cell in cells(path):
+        text = source(cell) if cell["cell_type"] == "markdown" else ""
+        if "{solution-start}" in text:
+            inside = True
+        flags.append(inside)
+        if "{solution-end}" in text:
+            inside = False
+    return flags
+
+
+def visible_code_lines(path):
+    """Lines of code a reader sees on the book page of one notebook."""
+    count = 0
+    for cell, hidden_in_solution in zip(cells(path), in_solution(path)):
+        if cell["cell_type"] != "code" or hidden_in_solution or tags(cell) & HIDING_TAGS:
+            continue
+        count += len([line for line in source(cell).splitlines() if line.strip()])
+    return count
+
+
+def test_visible_code_lines_are_few():
+    counts = {path.stem: visible_code_lines(path) for path in NOTEBOOKS}
+    too_many = {name: n for name, n in counts.items() if n > 60}
+    assert not too_many, f"pages with more than 60 visible code lines: {too_many}"
+    assert statistics.median(counts.values()) <= 40, counts
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
+def test_checks_of_exercises_sit_inside_their_solution(path):
+    """A code cell after an exercise's solution is inside the dropdown or removed from the page.
+
+    The old pattern, a ``{solution}`` directive followed by a ``hide-input``
+    cell, printed the answer below the closed dropdown.
+    """
+    notebook, flags = cells(path), in_solution(path)
+    seen_exercise = False
+    for cell, inside in zip(notebook, flags):
+        text = source(cell)
+        if cell["cell_type"] == "markdown" and "{exercise}" in text:
+            seen_exercise = True
+        if cell["cell_type"] == "code" and seen_exercise and not inside:
+            assert tags(cell) & {"remove-cell"}, (
+                f"{path.name}: a code cell below an exercise shows its output outside "
+                f"the solution:\n{text[:200]}")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
+def test_gated_solutions_are_closed_dropdowns_and_balanced(path):
+    starts = ends = 0
+    for cell in cells(path):
+        text = source(cell)
+        if cell["cell_type"] != "markdown":
+            continue
+        for match in re.finditer(r"\{solution-start\}[^\n]*\n((?::[^\n]*\n)*)", text):
+            assert ":class: dropdown" in match.group(1), f"{path.name}: open solution"
+            starts += 1
+        ends += text.count("{solution-end}")
+        assert not re.search(r"\{solution\}", text) or ":class: dropdown" in text, path.name
+    assert starts == ends, f"{path.name}: {starts} solution-start, {ends} solution-end"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
+def test_no_visible_cell_ends_in_a_bare_comparison(path):
+    """A visible self-check reads as a sentence, never a bare ``True``."""
+    for cell, inside in zip(cells(path), in_solution(path)):
+        if cell["cell_type"] != "code" or tags(cell) & REMOVED_TAGS:
+            continue
+        lines = [line for line in source(cell).splitlines() if line.strip()]
+        if not lines:
+            continue
+        last = lines[-1]
+        # a last expression that is a comparison or a tuple of comparisons displays True/False
+        assert not re.search(r"(==|!=|np\.allclose\(|sp\.simplify\([^=]*\)\s*==)", last) or \
+            last.lstrip().startswith(("assert", "print", "display", "if ", "check")), (
+                f"{path.name}: cell ends in a bare comparison:\n{source(cell)}")
+
+
+def test_page_counts_are_reported(capsys):
+    """Prints the measured counts (pytest -s shows them), asserting each is a number."""
+    for path in NOTEBOOKS:
+        n = visible_code_lines(path)
+        assert n >= 0
+        print(f"{path.stem}: {n} visible code lines")
