@@ -58,6 +58,7 @@ def visible_code_lines(path):
 
 def test_visible_code_lines_are_few():
     counts = {path.stem: visible_code_lines(path) for path in NOTEBOOKS}
+    print("visible code lines per page:", counts)   # shown with pytest -s
     too_many = {name: n for name, n in counts.items() if n > 60}
     assert not too_many, f"pages with more than 60 visible code lines: {too_many}"
     assert statistics.median(counts.values()) <= 40, counts
@@ -65,21 +66,23 @@ def test_visible_code_lines_are_few():
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
 def test_checks_of_exercises_sit_inside_their_solution(path):
-    """A code cell after an exercise's solution is inside the dropdown or removed from the page.
+    """The code cells that check a solution are inside its dropdown, or off the page.
 
     The old pattern, a ``{solution}`` directive followed by a ``hide-input``
-    cell, printed the answer below the closed dropdown.
+    cell, printed the answer below the closed dropdown. A code cell that
+    follows a plain ``{solution}`` (before the next markdown cell) must be
+    removed from the page; checks that show something go between
+    ``solution-start`` and ``solution-end``.
     """
-    notebook, flags = cells(path), in_solution(path)
-    seen_exercise = False
-    for cell, inside in zip(notebook, flags):
+    after_plain_solution = False
+    for cell in cells(path):
         text = source(cell)
-        if cell["cell_type"] == "markdown" and "{exercise}" in text:
-            seen_exercise = True
-        if cell["cell_type"] == "code" and seen_exercise and not inside:
-            assert tags(cell) & {"remove-cell"}, (
-                f"{path.name}: a code cell below an exercise shows its output outside "
-                f"the solution:\n{text[:200]}")
+        if cell["cell_type"] == "markdown":
+            after_plain_solution = bool(re.search(r"\{solution\}", text))
+        elif after_plain_solution:
+            assert "remove-cell" in tags(cell), (
+                f"{path.name}: a code cell below a solution shows its output outside "
+                f"the dropdown:\n{text[:200]}")
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
@@ -111,11 +114,3 @@ def test_no_visible_cell_ends_in_a_bare_comparison(path):
         assert not re.search(r"(==|!=|np\.allclose\(|sp\.simplify\([^=]*\)\s*==)", last) or \
             last.lstrip().startswith(("assert", "print", "display", "if ", "check")), (
                 f"{path.name}: cell ends in a bare comparison:\n{source(cell)}")
-
-
-def test_page_counts_are_reported(capsys):
-    """Prints the measured counts (pytest -s shows them), asserting each is a number."""
-    for path in NOTEBOOKS:
-        n = visible_code_lines(path)
-        assert n >= 0
-        print(f"{path.stem}: {n} visible code lines")
