@@ -132,3 +132,24 @@ def test_code_on_the_page_fits_the_column(path):
             if line.lstrip().startswith(FOREIGN_LINES):
                 continue
             assert len(line) <= 72, f"{path.name}: {len(line)} characters: {line}"
+
+
+def test_block_diagram_alt_text_is_the_drawings_own():
+    """A drawn block diagram's alt text is the one ``blockdiagram.draw`` writes
+    from the diagram's description, so it cannot go stale."""
+    import ee3002
+    from ee3002 import blockdiagram
+
+    diagrams = {"pendulum_diagram": "pendulum", "satellite_diagram": "satellite",
+                "cruise_control_diagram": "cruise_control"}
+    found = set()
+    for path in NOTEBOOKS:
+        for cell in cells(path):
+            text = source(cell)
+            for function, name in diagrams.items():
+                if cell["cell_type"] == "code" and f"blockdiagram.{function}(" in text:
+                    found.add(function)
+                    alt = cell["metadata"]["mystnb"]["image"]["alt"]
+                    drawn = blockdiagram.draw(getattr(blockdiagram, function)(ee3002.model(name)))
+                    assert alt == drawn.get_label(), f"{path.name}: stale alt text of {function}"
+    assert found == set(diagrams), f"block diagrams not drawn on any page: {set(diagrams) - found}"
