@@ -98,6 +98,17 @@ def describe(blocks):
                      f"scrolls {b['scrolls']}, clipped {b['clipped']})" for b in blocks)
 
 
+def measure_and_keep(watched, site, screenshot, page, width):
+    """The blocks of `page` at `width` px; screenshots light and dark."""
+    view = open_page(watched, site, page, width)
+    state = view.page.evaluate(BLOCKS_JS)
+    name = page.replace("/", "-").removesuffix(".html")
+    screenshot(view.page, f"layout-{width}-light-{name}")
+    view.page.evaluate(DARK_JS)
+    screenshot(view.page, f"layout-{width}-dark-{name}")
+    return state
+
+
 def own(blocks):
     return [b for b in blocks if not (b["kind"] == "code" and b["text"].startswith(FOREIGN_CODE))]
 
@@ -107,24 +118,14 @@ def own(blocks):
                                             "belong to the instructor helper"))
     if p in FOREIGN_PAGES else p for p in PAGES])
 def test_nothing_is_wider_than_its_column_at_1280_px(watched, site, screenshot, page):
-    view = open_page(watched, site, page, 1280)
-    state = view.page.evaluate(BLOCKS_JS)
-    name = page.replace("/", "-").removesuffix(".html")
-    screenshot(view.page, f"layout-1280-light-{name}")
-    view.page.evaluate(DARK_JS)
-    screenshot(view.page, f"layout-1280-dark-{name}")
+    state = measure_and_keep(watched, site, screenshot, page, 1280)
     wide = [b for b in own(state["found"]) if b["past"] > 1 or b["scrolls"] or b["clipped"]]
     assert not wide, f"{page} at 1280 px, blocks wider than the column:\n{describe(wide)}"
 
 
 @pytest.mark.parametrize("page", PAGES)
 def test_the_page_never_scrolls_sideways_at_360_px(watched, site, screenshot, page):
-    view = open_page(watched, site, page, 360)
-    state = view.page.evaluate(BLOCKS_JS)
-    name = page.replace("/", "-").removesuffix(".html")
-    screenshot(view.page, f"layout-360-light-{name}")
-    view.page.evaluate(DARK_JS)
-    screenshot(view.page, f"layout-360-dark-{name}")
+    state = measure_and_keep(watched, site, screenshot, page, 360)
     assert state["pageWidth"] <= state["viewport"] + 1, (
         f"{page} at 360 px: the page scrolls sideways ({state['pageWidth']} px)")
     wide = [b for b in state["found"] if b["kind"] in ("figure",) and b["past"] > 1]
