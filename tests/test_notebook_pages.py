@@ -150,6 +150,8 @@ def test_block_diagram_alt_text_is_the_drawings_own():
                 if cell["cell_type"] == "code" and f"blockdiagram.{function}(" in text:
                     found.add(function)
                     alt = cell["metadata"]["mystnb"]["image"]["alt"]
-                    drawn = blockdiagram.draw(getattr(blockdiagram, function)(ee3002.model(name)))
+                    options = {"linear": False} if "linear=False" in text else {}
+                    diagram = getattr(blockdiagram, function)(ee3002.model(name), **options)
+                    drawn = blockdiagram.draw(diagram)
                     assert alt == drawn.get_label(), f"{path.name}: stale alt text of {function}"
     assert found == set(diagrams), f"block diagrams not drawn on any page: {set(diagrams) - found}"
