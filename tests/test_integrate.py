@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+import ee3002
 from ee3002 import integrate
 
 x, v, z, u, w, c = sp.symbols("x v z u w c")
@@ -121,3 +122,14 @@ def test_stop_on_a_negative_excursion_and_at_the_start():
     at_once = system.simulate([3.0], [1.0], [], times, 1e-12, 1e-14, stop=(0, 2.0))
     assert at_once.stopped == 0.0 and at_once.outputs[0, 0] == 3.0
     assert np.isnan(at_once.outputs[1:]).all()
+
+
+def test_subnormal_step_is_the_linear_response():
+    """A 1.1e-308 N·m step (found by hypothesis): LSODA returns NaN from a
+    subnormal state while reporting success; the result must be the
+    linearised response, which is exact to double precision at that size."""
+    pendulum = ee3002.model("pendulum")
+    for amplitude in (1.1e-308, 1e-300):
+        nonlinear = pendulum.step(amplitude=amplitude, linear=False).outputs
+        linear = pendulum.step(amplitude=amplitude).outputs
+        np.testing.assert_allclose(nonlinear, linear, rtol=0, atol=1e-12 * np.max(np.abs(linear)))

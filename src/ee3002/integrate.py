@@ -134,6 +134,14 @@ class Integrator:
             except (ArithmeticError, ValueError) as exc:  # e.g. math.sin(inf)
                 raise RuntimeError(f"integration failed: {exc}") from None
         evaluations = int(info["nfe"][-1]) if len(info["nfe"]) else 0
+        if not np.all(np.isfinite(states)) and info["message"] == "Integration successful.":
+            # LSODA's step-size heuristics divide by the state's size: from a
+            # subnormal state (a 1.1e-308 N·m step, found by hypothesis) they
+            # return NaN while reporting success.  DOP853 guards its first
+            # step (scipy's select_initial_step) and integrates the same
+            # problem; this path runs only then.
+            states, evaluations = self._dop853(x0, times, args, rtol, atol, evaluations)
+            info = {"message": "Integration successful.", "tcur": [times[-1]]}
         if info["message"] != "Integration successful." or not np.all(np.isfinite(states)):
             reached = float(info["tcur"][-1]) if len(info["tcur"]) else float(times[0])
             raise RuntimeError(f"integration failed at t = {reached:.6g} s after "
@@ -141,6 +149,16 @@ class Integrator:
                                "left the finite numbers or needed more than "
                                f"{MAX_STEPS} steps between two samples")
         return states, evaluations
+
+    def _dop853(self, x0, times, args, rtol, atol, evaluations):
+        from scipy.integrate import solve_ivp
+
+        with np.errstate(all="ignore"):
+            solution = solve_ivp(self._rhs, (times[0], times[-1]), x0, method="DOP853",
+                                 t_eval=times, args=args, rtol=rtol, atol=atol,
+                                 max_step=HMAX_PER_SAMPLE * float(np.min(np.diff(times))))
+        states = solution.y.T if solution.success else np.full((len(times), len(x0)), np.nan)
+        return states, evaluations + int(solution.nfev)
 
     def simulate(self, x0, u, p, times, rtol, atol, stop=None):
         """States and outputs at `times`, from `x0` at ``times[0]``.
