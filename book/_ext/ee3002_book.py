@@ -318,7 +318,8 @@ def _version():
 
     digest = hashlib.sha1()
     for path in sorted([Path(__file__), TYPESETTER, *HERE.parent.joinpath("_templates").rglob("*"),
-                        HERE.parent / "_static" / "ee3002-book.js"]):
+                        HERE.parent / "_static" / "ee3002-book.js",
+                        HERE.parent / "_static" / "ee3002-book.css"]):
         if path.is_file():
             digest.update(path.read_bytes())
     return digest.hexdigest()[:12]
@@ -329,6 +330,8 @@ def setup(app):
     # focusable display formulas only where they scroll (axe's
     # scrollable-region-focusable), see the script
     app.add_js_file("ee3002-book.js", loading_method="defer")
+    # dark-mode figures and phone-width code and tables, see the stylesheet
+    app.add_css_file("ee3002-book.css")
     app.connect("html-page-context", _page_context, priority=900)
     app.connect("build-finished", _finish)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
