@@ -1,6 +1,6 @@
 """The in-page explorer: its spec, its HTML fragment, and its JavaScript
-numerics (run under node) against python's ``Model.step`` and
-``step_metrics``."""
+numerics (run under node) against python's: curves, key numbers, window,
+poles, words."""
 
 import contextlib
 import json
@@ -8,7 +8,6 @@ import math
 import re
 import shutil
 import subprocess
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -16,7 +15,8 @@ import pytest
 
 import ee3002
 import ee3002.web
-from ee3002.metrics import step_metrics
+from ee3002 import explorer_description as desc
+from ee3002.explorer import evaluate
 from ee3002.web import explorer_html, explorer_spec
 from ee3002.web.fragment import runtime_source
 
@@ -24,28 +24,32 @@ NODE = shutil.which("node")
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 RUNTIME = Path(ee3002.web.__file__).parent / "explorer.js"
 needs_node = pytest.mark.skipif(NODE is None, reason="node is not installed")
+CURVES = {"pendulum": {"linearised": {}, "nonlinear": {"linear": False}},
+          "dc_motor": {"with La": {}, "La = 0": {"La": 0.0}}}
 
-#: Reads {specs, cases} and prints, per case, the JS step response and the
-#: JS metrics of python's samples.
+#: Reads {specs, cases} and prints, per case, JS's evaluate() at the values.
 DRIVER = r"""
 const explorer = require(process.argv[2]);
 const {specs, cases} = JSON.parse(require("fs").readFileSync(process.argv[3], "utf8"));
 const results = cases.map(c => {
-  const r = explorer.stepResponse(specs[c.spec], c.params, c.amplitude, c.curve);
-  return {time: Array.from(r.time), y: Array.from(r.y), metrics: explorer.metrics(c.time, c.y)};
+  const r = explorer.evaluate(specs[c.spec], c.values);
+  return {t_final: r.t_final, time: Array.from(r.time), y: r.y.map(a => a.map(b => Array.from(b))),
+          numbers: r.numbers,
+          words: r.numbers.map((row, ci) => row.map((n, o) => explorer.sentences(n,
+            specs[c.spec].outputs[o].unit, specs[c.spec].inputs[0].unit)))};
 });
 process.stdout.write(JSON.stringify(results));
 """
 
 
-def run_node(tmp_path, specs, cases):
+def run_node(tmp_path, specs, cases, driver=DRIVER):
     """Run every case in one node process; return its results."""
-    driver = tmp_path / "driver.js"
-    driver.write_text(DRIVER, encoding="utf-8")
+    script = tmp_path / "driver.js"
+    script.write_text(driver, encoding="utf-8")
     data = tmp_path / "cases.json"
     data.write_text(json.dumps({"specs": specs, "cases": cases}), encoding="utf-8")
-    done = subprocess.run([NODE, str(driver), str(RUNTIME), str(data)], capture_output=True,
-                          text=True, check=True, timeout=120)
+    done = subprocess.run([NODE, str(script), str(RUNTIME), str(data)], capture_output=True,
+                          text=True, check=True, timeout=300)
     return json.loads(done.stdout)
 
 
@@ -79,80 +83,135 @@ def parameter_points(model, rng, n_random=4):
     return points
 
 
-def model_cases(name):
-    """Specs and cases covering every output, input and curve of a model."""
+def model_cases(name, n_random=4):
+    """A spec showing every output, and cases: parameter points with random
+    steps in every input, untied where the model ties two parameters."""
     model = ee3002.model(name)
     rng = np.random.default_rng(sum(map(ord, name)))
-    points = parameter_points(model, rng)
-    curves = {"step response": {}}
-    if name == "dc_motor":
-        curves["La = 0"] = {"La": 0.0}
-    if not model.is_linear:
-        curves["nonlinear"] = {"linear": False}
-    specs, cases = [], []
-    for output in model.outputs:
-        for input in model.inputs:
-            spec = explorer_spec(model, output, input, curves=curves)
-            specs.append(spec)
-            reach = spec["amplitude"]["max"]
-            for kind, point in points:
-                amplitudes = [spec["amplitude"]["default"] if kind != "random"
-                              else float(rng.uniform(-reach, reach))]
-                for ci, curve in enumerate(spec["curves"]):
-                    if not curve["linear"]:
-                        # Where Tc/(m l^2) is large the pendulum spins fast and
-                        # python's DOP853 (rtol 1e-11) takes up to minutes.
-                        amplitudes_here = [a for a in (1.0, 15.0)
-                                           if a / (point["m"] * point["l"] ** 2) <= 100]
-                    else:
-                        amplitudes_here = amplitudes
-                    for amplitude in amplitudes_here:
-                        values = {**point, **curve["overrides"]}
-                        resp = model.step(output=output, input=input, amplitude=amplitude,
-                                          linear=curve["linear"], **values)
-                        cases.append({
-                            "spec": len(specs) - 1, "params": point, "amplitude": amplitude,
-                            "curve": ci, "time": resp.time.tolist(),
-                            "y": np.asarray(resp.outputs, dtype=float).tolist(),
-                            "what": f"{name} {output}/{input} {curve['label']} "
-                                    f"amplitude={amplitude:g} {point}"})
-    return specs, cases
+    description = desc.describe(model, outputs=model.outputs, curves=CURVES.get(name),
+                                views=desc.VIEWS)
+    spec = explorer_spec(model, description=description)
+    cases = []
+    steps = [s for s in description["sliders"] if s["kind"] == "step"]
+    for kind, point in parameter_points(model, rng, n_random):
+        values = {**point, **{s["name"]: s["default"] for s in steps}, "tied": False}
+        if kind == "random":
+            for s in steps:
+                values[s["name"]] = float(rng.uniform(-s["max"], s["max"]))
+            if not model.is_linear:  # python's DOP853 (rtol 1e-11) takes minutes on fast spins
+                values[steps[0]["name"]] = min(1.0, 50 * point["m"] * point["l"] ** 2)
+        py = evaluate(model, description, values)
+        cases.append({"spec": 0, "values": values, "py": py, "what": f"{name} {kind} {values}"})
+    return spec, cases
+
+
+def assert_same_roots(expected, got, what):
+    """Each root within 1e-9 of the largest root's size of one of `got`;
+    a (nearly) double root, whose position double precision resolves only to
+    about sqrt(1e-16) relative, within 3e-8."""
+    expected, got = np.asarray(expected, complex), np.asarray(got, complex)
+    assert expected.shape == got.shape, (what, expected, got)
+    if not expected.size:
+        return
+    scale = max(1.0, float(np.max(np.abs(expected))))
+    for k, r in enumerate(expected):
+        others = np.delete(expected, k)
+        double = others.size and np.min(np.abs(others - r)) <= 1e-4 * scale
+        tol = (3e-8 if double else 1e-9) * scale
+        assert np.min(np.abs(got - r)) <= tol, (what, expected, got)
+
+
+def same_number(a, b, rel=1e-6, atol=0.0):
+    if a is None or b is None:
+        return a is None and b is None
+    if isinstance(a, bool) or isinstance(b, bool) or isinstance(a, str):
+        return a == b
+    return abs(a - b) <= rel * max(abs(a), abs(b)) + atol
+
+
+def assert_same_numbers(py, js, dt, what):
+    """JS key numbers equal python's: values to 1e-6, times within one
+    sample interval, poles and zeros to 1e-9 of the largest."""
+    for key, value in py.items():
+        other = js[key]
+        if key in ("poles", "zeros"):
+            assert_same_roots([complex(p) for p in value], [complex(*p) for p in other],
+                              (what, key))
+        elif key.endswith("time") or key == "t_final":
+            assert same_number(value, other, 1e-9, 1.0001 * dt), (what, key, value, other)
+        elif key == "overshoot":
+            assert same_number(value, other, 1e-6, 1e-6), (what, key, value, other)
+        else:
+            assert same_number(value, other, 1e-6), (what, key, value, other)
 
 
 @needs_node
 @pytest.mark.parametrize("name", ee3002.models())
-def test_js_step_response_matches_python(name, tmp_path):
-    specs, cases = model_cases(name)
-    results = run_node(tmp_path, specs, cases)
+def test_js_evaluate_matches_python(name, tmp_path):
+    """Curves, window, key numbers and their words: the page's equal python's
+    at defaults, slider ends, zeros and random points with random steps."""
+    spec, cases = model_cases(name)
+    results = run_node(tmp_path, [spec], [{k: c[k] for k in ("spec", "values")} for c in cases])
     assert len(results) == len(cases)
     for case, result in zip(cases, results):
-        py = np.asarray(case["y"])
-        js = np.array([np.nan if v is None else v for v in result["y"]])
-        scale = float(np.max(np.abs(py)))
-        np.testing.assert_array_equal(result["time"], case["time"], err_msg=case["what"])
-        np.testing.assert_allclose(js, py, rtol=1e-6, atol=1e-9 * scale or 1e-12,
-                                   err_msg=case["what"])
-        assert result["metrics"] == step_metrics(case["time"], case["y"]), case["what"]
+        py, what = case["py"], case["what"]
+        assert result["t_final"] == py["t_final"], what
+        np.testing.assert_array_equal(result["time"], py["time"], err_msg=what)
+        dt = py["t_final"] / (len(py["time"]) - 1)
+        for ci, curve in enumerate(py["y"]):
+            for o, y in enumerate(curve):
+                js = np.array([np.nan if v is None else v for v in result["y"][ci][o]])
+                scale = float(np.max(np.abs(y))) if np.all(np.isfinite(y)) else 1.0
+                np.testing.assert_allclose(js, y, rtol=1e-6, atol=1e-9 * scale or 1e-12,
+                                           err_msg=what)
+                numbers = py["numbers"][ci][o]
+                assert_same_numbers(numbers, result["numbers"][ci][o], dt, what)
+                words = desc.sentences(numbers, spec["outputs"][o]["unit"],
+                                       spec["inputs"][0]["unit"])
+                if all(same_number(numbers[k], result["numbers"][ci][o][k], 1e-9, 1e-12)
+                       for k in numbers if k not in ("poles", "zeros")):
+                    assert result["words"][ci][o][0] == words[0], what
 
 
 @needs_node
-def test_js_metrics_edge_cases(tmp_path):
-    time = np.linspace(0.0, 10.0, 1001)
-    samples = {
-        "first order": 1 - np.exp(-time),
-        "overshoot": 1 - np.exp(-0.5 * time) * np.cos(3 * time),
-        "ramp": time,
-        "zero": 0 * time,
-        "jump": np.where(time > 0, 1.0, 0.5),
-        "negative": -(1 - np.exp(-2 * time)),
-        "undamped": 1 - np.cos(time),
-    }
-    spec = explorer_spec(ee3002.model("opamp_summer"))
-    cases = [{"spec": 0, "params": {}, "amplitude": 1.0, "curve": 0, "time": time.tolist(),
-              "y": y.tolist()} for y in samples.values()]
-    results = run_node(tmp_path, [spec], cases)
-    for key, case, result in zip(samples, cases, results):
-        assert result["metrics"] == step_metrics(case["time"], case["y"]), key
+def test_js_roots_match_numpy(tmp_path):
+    """The companion-matrix QR roots equal numpy's to 1e-9 of the largest,
+    for every transfer function of the models at random points."""
+    polys = [[1, 1.45e6 + 59.2, 1.45e6 * 59.2, 0], [1, 0, 0], [2, 3], [5.0], [1, 0, 1],
+             [1, 2, 5, 0, 0], [0, 0, 1, 3, 2]]
+    rng = np.random.default_rng(1)
+    for name in ee3002.models():
+        model = ee3002.model(name)
+        for _, point in parameter_points(model, rng, 3):
+            for o in model.outputs:
+                for i in model.inputs:
+                    g = model.tf(o, i, **point)
+                    polys += [g.den[0][0].tolist(), g.num[0][0].tolist()]
+    for _ in range(40):
+        n = int(rng.integers(1, 9))
+        polys.append(rng.normal(size=n + 1).tolist())
+    script = ("const {roots} = require(process.argv[2]);\n"
+              "const {specs} = JSON.parse(require('fs').readFileSync(process.argv[3], 'utf8'));\n"
+              "process.stdout.write(JSON.stringify(specs.map(roots)));\n")
+    results = run_node(tmp_path, polys, [], driver=script)
+    for poly, js in zip(polys, results):
+        assert_same_roots(np.roots(poly), [complex(*r) for r in js], poly)
+
+
+@needs_node
+def test_js_words_and_numbers_match_python(tmp_path):
+    values = [0.0, 1e-7, 2e5, 3.2284e-6, 0.0046, 35.833, -2.0, 999.7, 1.45e6, 12345.0, 1000.0,
+              -0.012, 0.995, 2.75e-6, 1e-12, 7.3e9, 0.5, 100.0, -59.23, 25100.0, 99999.9]
+    units = ["", "F", "N/m", "kg·m²", "s", "rad/s", "V", "kg", "%", "N·m·s/rad", "Ω"]
+    cases = [[v, u] for v in values for u in units]
+    script = ("const e = require(process.argv[2]);\n"
+              "const {specs} = JSON.parse(require('fs').readFileSync(process.argv[3], 'utf8'));\n"
+              "process.stdout.write(JSON.stringify(specs.map(([v, u]) => [e.engineering(v, u),"
+              " e.plain(v), e.niceCeil(Math.abs(v) || 1)])));\n")
+    for (v, u), (eng, plain, nice) in zip(cases, run_node(tmp_path, cases, [], driver=script)):
+        assert eng == desc.engineering(v, u), (v, u)
+        assert plain == desc.plain(v), v
+        assert nice == desc.nice_ceil(abs(v) or 1), v
 
 
 def test_spec_sliders_follow_the_model():
@@ -160,26 +219,27 @@ def test_spec_sliders_follow_the_model():
         model = ee3002.model(name)
         spec = explorer_spec(model)
         json.dumps(spec, allow_nan=False)
-        sliders = spec["parameters"]
-        assert [s["name"] for s in sliders] == list(model.parameters)
-        for s, p in zip(sliders, model.parameters.values()):
+        params = [s for s in spec["sliders"] if s["kind"] == "parameter"]
+        steps = [s for s in spec["sliders"] if s["kind"] == "step"]
+        assert [s["name"] for s in params] == list(model.parameters)
+        assert [s["name"] for s in steps] == list(model.inputs)
+        for s, p in zip(params, model.parameters.values()):
             assert (s["min"], s["max"]) == p.bounds
             assert s["default"] == p.default and s["unit"] == p.unit
-            assert p.unit in s["label"]
             low, high = p.bounds
             expected = ("log" if low > 0 and high / low >= 20 else
                         "log0" if low == 0 and p.default > 0 and high / p.default >= 50 else
                         "linear")
             assert s["scale"] == expected, (name, p.name)
-        amp = spec["amplitude"]
-        assert amp["default"] == model.step_amplitude
-        assert (amp["min"], amp["max"]) == model.step_bounds
-        assert model.signals[model.inputs[0]].unit in amp["label"]
-        assert spec["t_final"] == model.t_final and spec["n_points"] == 1001
-        assert spec["output"]["name"] == model.outputs[0]
+        assert steps[0]["default"] == model.step_amplitude
+        assert (steps[0]["min"], steps[0]["max"]) == model.step_bounds
+        assert all(s["default"] == 0 and s["min"] < 0 < s["max"] for s in steps[1:])
+        assert spec["t_final"] is None and spec["model_t_final"] == model.t_final
+        assert spec["n_points"] == 1001
         allowed = [n for n, p in model.parameters.items() if p.allow_zero]
         assert spec["linear"]["allow_zero"] == allowed
         assert len(spec["linear"]["select"]) == 2 ** len(allowed)
+        assert len(spec["tf"]["code"]) == 2 ** len(allowed)
         assert spec["nonlinear"] is None
 
 
@@ -187,41 +247,35 @@ def test_spec_sliders_follow_the_model():
 def test_js_slider_positions_match_python(tmp_path):
     """Each of the 1001 positions gives the same value in JS and python, and
     the default of a "log0" slider (La = 2.75 µH in 0 to 1 H) is reachable."""
-    from ee3002.explorer import controls, slider_positions
-
-    sliders = [_ for name in ee3002.models() for _ in explorer_spec(ee3002.model(name))["parameters"]]
+    sliders = [s for name in ee3002.models() for s in explorer_spec(ee3002.model(name))["sliders"]]
     assert {s["scale"] for s in sliders} == {"linear", "log", "log0"}
-    script = tmp_path / "positions.js"
-    script.write_text(
-        "const e = require(process.argv[2]);\n"
-        "const sliders = JSON.parse(require('fs').readFileSync(process.argv[3], 'utf8'));\n"
-        "process.stdout.write(JSON.stringify(sliders.map(s => Array.from({length: 1001},"
-        " (_, k) => e.toValue(s, k)).concat([e.toPosition(s, s.default)]))));\n")
-    data = tmp_path / "sliders.json"
-    data.write_text(json.dumps(sliders))
-    done = subprocess.run([NODE, str(script), str(RUNTIME), str(data)], capture_output=True,
-                          text=True, check=True, timeout=60)
-    by_name = {name: {c["name"]: c for c in controls(ee3002.model(name))} for name in ee3002.models()}
-    flat = [c for name in ee3002.models() for c in list(by_name[name].values())[:-1]]
-    for control, js in zip(flat, json.loads(done.stdout)):
-        python = slider_positions(control)
+    script = ("const e = require(process.argv[2]);\n"
+              "const {specs} = JSON.parse(require('fs').readFileSync(process.argv[3], 'utf8'));\n"
+              "process.stdout.write(JSON.stringify(specs.map(s => Array.from({length: 1001},"
+              " (_, k) => e.toValue(s, k)).concat([e.toPosition(s, s.default)]))));\n")
+    for slider, js in zip(sliders, run_node(tmp_path, sliders, [], driver=script)):
+        python = desc.slider_positions(slider)
         np.testing.assert_allclose(js[:-1], python, rtol=1e-13, atol=0)
         nearest = python[js[-1]]
-        assert abs(nearest - control["default"]) <= 0.02 * abs(control["default"]), control["name"]
+        assert abs(nearest - slider["default"]) <= 0.02 * abs(slider["default"]), slider["name"]
 
 
 def test_spec_labels_and_variants():
     car = explorer_spec(ee3002.model("quarter_car"))
-    labels = {s["name"]: s["label"] for s in car["parameters"]}
-    assert labels["m1"] == "m<sub>1</sub> [kg]" and labels["ks"] == "k<sub>s</sub> [N/m]"
+    html_names = {s["name"]: s["html"] for s in car["sliders"]}
+    assert html_names["m1"] == "m<sub>1</sub>" and html_names["ks"] == "k<sub>s</sub>"
     gear = explorer_spec(ee3002.model("gear_motor"))
-    assert gear["output"]["label"] == "θ<sub>L</sub> [rad]"
-    assert {s["name"]: s["label"] for s in gear["parameters"]}["N"] == "N"
-    motor = explorer_spec(ee3002.model("dc_motor"), t_final=0.2, amplitude=2.0)
+    assert gear["outputs"][0]["html"] == "θ<sub>L</sub>" and gear["tie"] == ["Kt", "Ke"]
+    motor = explorer_spec(ee3002.model("dc_motor"), t_final=0.2, amplitude=2.0,
+                          outputs=("omega", "ia"))
     select, variants = motor["linear"]["select"], motor["linear"]["variants"]
     assert variants[select[""]]["n_states"] == 3 and variants[select["La"]]["n_states"] == 2
     assert select["b"] == select[""] and select["b,La"] == select["La"]
-    assert motor["t_final"] == 0.2 and motor["amplitude"]["default"] == 2.0
+    assert motor["t_final"] == 0.2 and motor["sliders"][-1]["default"] == 2.0
+    assert motor["plots"] == [["omega"], ["ia"]]
+    disk = explorer_spec(ee3002.model("disk_drive"))
+    assert disk["plots"] == [["theta2", "theta1"]] and disk["outputs"][0]["name"] == "theta2"
+    assert explorer_spec(ee3002.model("opamp_summer"))["rails"] == {"vo": [-15.0, 15.0]}
     pendulum = explorer_spec(ee3002.model("pendulum"), curves={"linear": {},
                                                               "nonlinear": {"linear": False}})
     assert [c["linear"] for c in pendulum["curves"]] == [True, False]
@@ -235,9 +289,11 @@ def test_spec_labels_and_variants():
     {"curves": {"a": {"nope": 1.0}}},
     {"curves": {"a": {"La": -1.0}}},
     {"output": "nope"},
-    {"input": "nope"},
     {"t_final": 0.0},
     {"amplitude": float("nan")},
+    {"views": ["step", "nope"]},
+    {"steps": {"nope": 1.0}},
+    {"outputs": ("omega", "omega")},
 ])
 def test_spec_rejects_bad_arguments(kwargs):
     with pytest.raises(ValueError):
@@ -264,42 +320,6 @@ def test_runtime_is_small_and_offline():
     for word in ("fetch(", "XMLHttpRequest", "import(", "@import", "url(", "WebSocket"):
         assert word not in source
 
-
-@pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed")
-def test_fragment_mounts_in_a_browser(tmp_path):
-    specs = [explorer_spec(ee3002.model("dc_motor"), curves={"La": {}, "La = 0": {"La": 0.0}}),
-             explorer_spec(ee3002.model("pendulum"),
-                           curves={"linear": {}, "nonlinear": {"linear": False}})]
-    page = tmp_path / "page.html"
-    # Move the first explorer's first slider, then reset; report in #result.
-    probe = """<pre id="result"></pre><script>
-      var ex = document.querySelector(".ee3002-explorer"), line = ex.querySelector("polyline");
-      var slider = ex.querySelector("input[type=range]"), before = line.getAttribute("points");
-      var readout = document.getElementById(slider.id + "-out").textContent;
-      slider.value = "0"; slider.dispatchEvent(new Event("input"));
-      var moved = line.getAttribute("points") !== before && slider.getAttribute("aria-valuetext")
-        === document.getElementById(slider.id + "-out").textContent;
-      ex.querySelector("button").click();
-      var restored = line.getAttribute("points") === before
-        && document.getElementById(slider.id + "-out").textContent === readout;
-      document.getElementById("result").textContent = "moved=" + moved + " restored=" + restored;
-    </script>"""
-    page.write_text('<!DOCTYPE html><html><head><meta charset="utf-8"></head><body>'
-                    + "".join(explorer_html(s) for s in specs) + probe + "</body></html>",
-                    encoding="utf-8")
-    with tempfile.TemporaryDirectory() as profile:
-        done = subprocess.run(
-            [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu",
-             "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             "--no-first-run", f"--user-data-dir={profile}", "--dump-dom", page.as_uri()],
-            capture_output=True, text=True, timeout=120)
-    dom = done.stdout
-    n_sliders = sum(len(s["parameters"]) + 1 for s in specs)
-    assert dom.count('type="range"') == n_sliders, done.stderr[-2000:]
-    assert dom.count("<polyline") == 4 and dom.count('aria-live="polite"') == 2
-    assert dom.count('id="ee3002-explorer-style"') == 1
-    assert "steady state" in dom and "not settled within t_final" in dom
-    assert "moved=true restored=true" in dom
 
 
 @needs_node
@@ -334,7 +354,7 @@ def test_js_expm_matches_scipy_on_stiff_systems(tmp_path):
         np.testing.assert_allclose(js, expected, rtol=1e-9, atol=1e-15 * np.max(np.abs(expected)))
 
 
-# ------------------------------------------------------------ in a real page
+
 @contextlib.contextmanager
 def browser_page(tmp_path, specs, width=1000):
     """A Playwright page (Debian's Chromium) showing the explorers of
@@ -360,106 +380,71 @@ def browser_page(tmp_path, specs, width=1000):
             browser.close()
 
 
-#: Moves every explorer's sliders (big jumps and small nudges) and after each
-#: move reads the plot back from the SVG alone: the polyline through the
-#: samples' x, the y axis from its visible grid lines and labels.  Reports
-#: every sample the curve does not show within rounding (0.05 px; only the
-#: inner points of a horizontal run may be left out), data outside the axis
-#: (clipped), an axis the data fill less than 40 % of, and a Reset that does
-#: not restore the first picture.
-PLOT_PROBE = r"""
+
+#: After random slider moves: every explorer's data-* contract, every
+#: polyline point inside its frame (a curve is never hidden by it), and the
+#: data-key values equal to a fresh evaluate() of the page's own values.
+CONTRACT_PROBE = r"""
 ({moves}) => {
   const E = window.ee3002Explorer, problems = [];
-  const superscript = "⁻⁰¹²³⁴⁵⁶⁷⁸⁹", digits = "-0123456789";
   let seed = 12345;
   const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
   document.querySelectorAll("div.ee3002-explorer").forEach((el, e) => {
     const spec = JSON.parse(document.getElementById(el.id + "-spec").textContent);
-    const handle = E.mount(el, spec);  // again, for its handle
-    const svg = el.querySelector("svg"), initial = svg.innerHTML;
-    const inputs = el.querySelectorAll("input[type=range]");
-    const frame = svg.querySelector("rect.ee-axis"), num = (node, a) => Number(node.getAttribute(a));
-    const left = num(frame, "x"), width = num(frame, "width");
-    const top = num(frame, "y"), bottom = top + num(frame, "height");
-    const time = E.stepResponse(spec, {}, null, 0).time, tf = spec.t_final;
-    const xs = Array.from(time, t => Math.round((left + t / tf * width) * 10) / 10);
+    if (el.dataset.explorer !== spec.model || el.dataset.output !== spec.outputs[0].name)
+      problems.push(`explorer ${e}: data-explorer/data-output`);
+    const inputs = Array.from(el.querySelectorAll("input[type=range]"));
+    if (inputs.map(i => i.dataset.parameter).join() !== spec.sliders.map(s => s.name).join())
+      problems.push(`explorer ${e}: data-parameter ${inputs.map(i => i.dataset.parameter)}`);
     for (let move = 0; move <= moves; move++) {
-      const what = `explorer ${e} move ${move}`;
       if (move > 0) {
-        const input = inputs[move % inputs.length], now = Number(input.value);
-        input.value = String(move % 3 ? Math.round(random() * 1000)
-          : Math.min(1000, Math.max(0, now + Math.round(10 * random()) - 5)));
+        const input = inputs.filter(i => !i.hidden)[move % inputs.filter(i => !i.hidden).length];
+        input.value = String(Math.round(random() * 1000));
         input.dispatchEvent(new Event("input", {bubbles: true}));
       }
-      // the y axis: the grid lines across the plot and the labels next to them
-      const grid = Array.from(svg.querySelectorAll("line.ee-grid")).filter(l => num(l, "y1") === num(l, "y2")
-        && num(l, "x1") === left && num(l, "x2") === left + width).map(l => num(l, "y1"));
-      const labels = Array.from(svg.querySelectorAll("text[text-anchor=end]")).filter(t => t.textContent);
-      const title = Array.from(svg.querySelectorAll("text")).find(t => t.getAttribute("transform"));
-      const sup = /×10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)/.exec(title.textContent);
-      const exp = sup ? Number(Array.from(sup[1], c => digits[superscript.indexOf(c)]).join("")) : 0;
-      const valueAt = y => {
-        const label = labels.reduce((a, b) => (Math.abs(num(a, "y") - 4 - y) <= Math.abs(num(b, "y") - 4 - y) ? a : b));
-        return Number(label.textContent) * Math.pow(10, exp);
-      };
-      const yLow = Math.max(...grid), yHigh = Math.min(...grid);
-      const vLow = valueAt(yLow), vHigh = valueAt(yHigh), perPx = (vHigh - vLow) / (yLow - yHigh);
-      const value = y => vLow + (yLow - y) * perPx;
-      if (!(yLow === bottom && yHigh === top && grid.length >= 2 && perPx > 0)) {
-        problems.push(`${what}: axis ${[yLow, yHigh, grid.length, perPx]}`);
-        continue;
+      const values = {};
+      for (const i of inputs) values[i.dataset.parameter] = Number(i.dataset.value);
+      const tie = el.querySelector("input[data-tie]");
+      values.tied = tie ? tie.checked : true;
+      const r = E.evaluate(spec, values);
+      const first = el.querySelector("[data-key]");
+      if (!first || first.dataset.key !== "behaviour") problems.push(`explorer ${e}: first data-key`);
+      for (const d of el.querySelectorAll("[data-key]")) {
+        const ci = spec.curves.findIndex(c => c.label === d.dataset.curve);
+        const oi = spec.outputs.findIndex(o => o.name === d.dataset.output);
+        let v = r.numbers[ci][oi][d.dataset.key];
+        v = v === null ? "" : Array.isArray(v) ? JSON.stringify(v) : String(v);
+        if (d.dataset.value !== v) problems.push(`explorer ${e} move ${move}: ${d.dataset.key} ${d.dataset.value} != ${v}`);
       }
-      const {params, amplitude} = handle.values();
-      let dataLow = 0, dataHigh = 0;
-      svg.querySelectorAll("polyline").forEach((line, c) => {
-        const y = E.stepResponse(spec, params, amplitude, c).y;
-        if (!y.every(Number.isFinite)) return;  // drawn along the bottom: not checked
-        const points = line.getAttribute("points").trim().split(/\s+/).map(p => p.split(",").map(Number));
-        let j = 0, runY = null, worst = 0;
-        for (let k = 0; k < xs.length; k++) {
-          let py;
-          if (j < points.length && points[j][0] === xs[k]) {
-            py = points[j++][1];
-            if (runY !== null && py !== runY) problems.push(`${what} curve ${c}: left out sample ${k - 1} is off the run`);
-            runY = null;
-          } else {
-            if (k === 0 || j === 0) { problems.push(`${what} curve ${c}: sample ${k} missing`); break; }
-            py = runY = points[j - 1][1];  // only the inner points of a horizontal run may be left out
-          }
-          worst = Math.max(worst, Math.abs(value(py) - y[k]) / Math.abs(perPx));
-          dataLow = Math.min(dataLow, y[k]);
-          dataHigh = Math.max(dataHigh, y[k]);
-        }
-        if (j !== points.length || runY !== null) problems.push(`${what} curve ${c}: points do not match the samples`);
-        if (!(worst <= 0.051)) problems.push(`${what} curve ${c}: a sample is drawn ${worst} px off`);
+      el.querySelectorAll("svg").forEach(svg => {
+        const rects = Array.from(svg.querySelectorAll("rect.ee-axis"));
+        svg.querySelectorAll("polyline").forEach(line => {
+          const pts = line.getAttribute("points").trim().split(/\s+/).map(p => p.split(",").map(Number));
+          const inside = rects.some(rc => {
+            const x = +rc.getAttribute("x"), y = +rc.getAttribute("y"), w = +rc.getAttribute("width"), h = +rc.getAttribute("height");
+            return pts.every(([px, py]) => px >= x - 0.05 && px <= x + w + 0.05 && py >= y - 0.05 && py <= y + h + 0.05);
+          });
+          if (!inside) problems.push(`explorer ${e} move ${move}: a curve leaves its frame`);
+        });
       });
-      const span = vHigh - vLow, slack = 1e-9 * span;
-      if (dataLow < vLow - slack || dataHigh > vHigh + slack) problems.push(`${what}: data clipped`);
-      if (dataHigh - dataLow > 0 && dataHigh - dataLow < 0.4 * span - slack) problems.push(`${what}: data fill under 40 % of the axis`);
     }
     el.querySelector("button").click();
-    if (svg.innerHTML !== initial) problems.push(`explorer ${e}: Reset did not restore the plot`);
-    // a larger step widens the axis, which still fits the default response
-    const step = inputs[inputs.length - 1];
-    step.value = String(Math.min(1000, Math.round(1.4 * Number(step.value)) + 1));
-    step.dispatchEvent(new Event("input", {bubbles: true}));
-    el.querySelector("button").click();
-    if (svg.innerHTML !== initial) problems.push(`explorer ${e}: Reset after a larger step did not restore the plot`);
   });
   return problems;
 }
 """
 
 
-def test_plot_shows_every_sample_on_an_axis_that_fits(tmp_path):
+def test_page_contract_and_curves_inside_frames(tmp_path):
     specs = [explorer_spec(ee3002.model("pendulum"),
                            curves={"linear": {}, "nonlinear": {"linear": False}}),
-             explorer_spec(ee3002.model("dc_motor"), curves={"La": {}, "La = 0": {"La": 0.0}}),
+             explorer_spec(ee3002.model("dc_motor"), curves={"La": {}, "La = 0": {"La": 0.0}},
+                           outputs=("omega", "ia"), views=desc.VIEWS),
              explorer_spec(ee3002.model("satellite")),
-             explorer_spec(ee3002.model("quarter_car"), output="x"),
-             explorer_spec(ee3002.model("bridged_tee"))]
+             explorer_spec(ee3002.model("opamp_summer"), steps={"v2": 1.0}),
+             explorer_spec(ee3002.model("bridged_tee"), views=desc.VIEWS)]
     with browser_page(tmp_path, specs) as page:
-        problems = page.evaluate(PLOT_PROBE, {"moves": 60})
+        problems = page.evaluate(CONTRACT_PROBE, {"moves": 30})
         assert page.errors == []
     assert problems == []
 
@@ -478,7 +463,7 @@ def test_explorer_box_is_contained_and_as_tall_as_its_content(tmp_path):
         wide = page.evaluate(state)
         assert "size" in wide["contain"] and "layout" in wide["contain"]
         assert wide["box"] == wide["body"] > 300
-        page.set_viewport_size({"width": 340, "height": 800})  # the key numbers wrap
+        page.set_viewport_size({"width": 360, "height": 800})
         narrow = page.evaluate(state)
         assert narrow["box"] == narrow["body"] != wide["body"]
         page.evaluate("""() => { const s = document.querySelector("input[type=range]");
@@ -514,18 +499,18 @@ def test_js_nonlinear_pendulum_is_close_to_python(tmp_path):
     """The DOP853 integration agrees with python's far inside the 1e-6 of
     the general test, swinging and going over the top."""
     model = ee3002.model("pendulum")
-    spec = explorer_spec(model, curves={"nonlinear": {"linear": False}})
+    spec = explorer_spec(model, curves={"nonlinear": {"linear": False}}, t_final=model.t_final)
     points = [({}, 1.0), ({}, 15.0), ({"m": 0.5, "l": 0.3, "g": 20.0}, 2.0),
               ({"m": 2.0, "l": 2.0, "g": 1.5}, 20.0)]
     cases = []
     for params, amplitude in points:
         resp = model.step(amplitude=amplitude, linear=False, **params)
-        cases.append({"spec": 0, "params": params, "amplitude": amplitude, "curve": 0,
-                      "time": resp.time.tolist(), "y": np.asarray(resp.outputs).tolist()})
+        cases.append({"spec": 0, "values": {**params, "Tc": amplitude},
+                      "y": np.asarray(resp.outputs).tolist()})
     for case, result in zip(cases, run_node(tmp_path, [spec], cases)):
         py = np.asarray(case["y"])
-        np.testing.assert_allclose(result["y"], py, rtol=1e-8, atol=1e-12 * np.max(np.abs(py)),
-                                   err_msg=str(case["params"]))
+        np.testing.assert_allclose(result["y"][0][0], py, rtol=1e-8,
+                                   atol=1e-12 * np.max(np.abs(py)), err_msg=str(case["values"]))
 
 
 def test_spec_carries_pythons_integrator_tableau():

@@ -1,380 +1,547 @@
-"""The step-response explorer: a slider for every parameter, a live plot.
+"""The step-response explorer in JupyterLab: sliders, live plots, key numbers.
 
-In JupyterLab the explorer is a kernel-backed ipywidgets box whose figure
-is redrawn in place (one matplotlib ``Figure``, never registered with
-pyplot, rendered into one ``Image`` widget).  Its rich display also carries
-a ``text/html`` part, the in-page explorer of :mod:`ee3002.web`, which the
-static course book shows instead: the same sliders and numbers, computed in
-the browser.
+Built from the UI-neutral description of :mod:`ee3002.explorer_description`
+(which the in-page explorer of :mod:`ee3002.web` shares): a slider for every
+parameter and for the step in every input, the step responses of one or
+more outputs in a window that follows the dynamics, a log-polar pole-zero
+map and, on request, a Bode view, with the key numbers of
+:func:`ee3002.metrics.key_numbers` in words.  In JupyterLab it is a
+kernel-backed ipywidgets box whose one matplotlib ``Figure`` (never
+registered with pyplot) is redrawn in place into an ``Image`` widget; its
+rich display also carries a ``text/html`` part, the in-page explorer, which
+the static course book shows instead.
 """
 
 from __future__ import annotations
 
-import collections
+import html
 import math
 import struct
 import zlib
 
 import numpy as np
 
-from ee3002.metrics import step_metrics
-from ee3002.printing import html_symbol, symbol_parts
+from ee3002 import explorer_description as desc
+from ee3002.explorer_description import slider_positions, split_curve  # noqa: F401 (API)
+from ee3002.metrics import key_numbers
 
-__all__ = ["Explorer", "step_explorer", "controls", "slider_positions", "split_curve",
-           "describe_metrics"]
+__all__ = ["Explorer", "step_explorer", "evaluate"]
 
-#: Ratio ``high / low`` from which a slider is logarithmic.
-LOG_RATIO = 20.0
-#: Ratio ``high / default`` from which a slider that starts at 0 is
-#: logarithmic above its first position (``"log0"``).
-LOG0_RATIO = 50.0
-#: Slider positions; position 0 is the lower bound, ``STEPS`` the upper.
-STEPS = 1000
-#: Rendered y axes kept per explorer, by y limits (about 1 MB each).
+#: Curve colours, as the page's (light theme).
+COLOURS = ("#1f77b4", "#d95f02", "#2ca02c", "#9467bd")
+DASHES = ("-", "--", ":", "-.")
+#: Rendered axis layers kept per explorer, by axis limits (about 1 MB each).
 AXIS_LAYERS = 8
 
 
-def _scale(low, high, default):
-    if low > 0 and high / low >= LOG_RATIO:
-        return "log", None
-    if low == 0 and default > 0 and high / default >= LOG0_RATIO:
-        return "log0", 10.0 ** (math.floor(math.log10(default)) - 1)
-    return "linear", None
+def parameter_values(description, values):
+    """Parameter values from slider values, with a tie applied.
+
+    Parameters
+    ----------
+    description : dict
+        From :func:`ee3002.explorer_description.describe`.
+    values : dict
+        ``{slider name: value}``, plus ``"tied": bool``.
+
+    Returns
+    -------
+    dict
+        ``{parameter name: value}``.
+    """
+    params = {s["name"]: values[s["name"]] for s in description["sliders"]
+              if s["kind"] == "parameter"}
+    tie = description["tie"]
+    if tie and values.get("tied", True):
+        params[tie[1]] = params[tie[0]]
+    return params
 
 
-def controls(model, amplitude=None):
-    """Descriptions of the explorer's sliders: parameters, then step size.
-
-    Both explorers (ipywidgets in JupyterLab, the in-page one of
-    :mod:`ee3002.web`) are built from this one description.
+def evaluate(model, description, values, span=None):
+    """Every curve, output and key number of an explorer at given values.
 
     Parameters
     ----------
     model : ee3002.system.Model
-        The model.
-    amplitude : float, optional
-        Default step size, in the main input's unit; defaults to
-        ``model.step_amplitude``.
+    description : dict
+        From :func:`ee3002.explorer_description.describe`.
+    values : dict
+        ``{slider name: value}`` (parameters, and each input's step by the
+        input's name), plus ``"tied"`` (bool) when the description ties two
+        parameters.
+    span : float, optional
+        Window [s]; default the description's ``t_final``, else the window
+        that follows the dynamics (:func:`ee3002.explorer_description.time_window`).
 
     Returns
     -------
-    list of dict
-        One per slider: ``name``, ``symbol`` (``(base, subscript)``),
-        ``html`` (the symbol as HTML), ``unit``, ``description``,
-        ``default``, ``min``, ``max`` and ``scale``: ``"linear"``;
-        ``"log"`` (through ``log10`` of the value, when ``min > 0`` and
-        ``max / min >= 20``); or ``"log0"`` for a range from 0 whose
-        default is small (``La``: 2.75 µH in 0 to 1 H): position 0 is
-        exactly 0 and the others run logarithmically from ``min_positive``
-        (a decade below the default's) to ``max``.  The last entry, named
-        ``"amplitude"``, is the step size, over ``model.step_bounds``.
+    dict
+        ``time`` [s]; ``y``: ``[curve][output]`` arrays (clipped to the
+        rails); ``numbers``: ``[curve][output]`` key-number dicts;
+        ``systems``: ``[curve][output]`` lists of ``(input, control.TransferFunction)``;
+        ``t_final`` [s].
     """
-    items = []
-    for name, p in model.parameters.items():
-        low, high = p.bounds
-        scale, min_positive = _scale(low, high, p.default)
-        items.append(dict(name=name, symbol=symbol_parts(p.symbol), html=html_symbol(p.symbol),
-                          unit=p.unit, description=p.description, default=p.default,
-                          min=low, max=high, scale=scale, min_positive=min_positive))
-    main = model.signals[model.inputs[0]]
-    low, high = model.step_bounds
-    default = model.step_amplitude if amplitude is None else float(amplitude)
-    items.append(dict(name="amplitude", symbol=symbol_parts(main.symbol),
-                      html=f"step in {html_symbol(main.symbol)}", unit=main.unit,
-                      description=f"size of the step in the {main.description}",
-                      default=default, min=min(low, default), max=max(high, default),
-                      scale="linear", min_positive=None))
-    return items
-
-
-def slider_positions(control):
-    """The value at each of the ``STEPS + 1`` slider positions.
-
-    Parameters
-    ----------
-    control : dict
-        One entry of :func:`controls`.
-
-    Returns
-    -------
-    numpy.ndarray
-        Increasing values from ``min`` to ``max``, in the control's unit.
-    """
-    low, high = control["min"], control["max"]
-    f = np.arange(STEPS + 1) / STEPS
-    if control["scale"] == "log":
-        return 10.0 ** (math.log10(low) + f * (math.log10(high) - math.log10(low)))
-    if control["scale"] == "log0":
-        tiny = math.log10(control["min_positive"])
-        g = (np.arange(1, STEPS + 1) - 1) / (STEPS - 1)
-        return np.concatenate([[0.0], 10.0 ** (tiny + g * (math.log10(high) - tiny))])
-    return low + f * (high - low)
-
-
-def split_curve(overrides):
-    """Split a curve's overrides into the simulation flag and parameter values.
-
-    Parameters
-    ----------
-    overrides : dict
-        As in ``curves`` of :func:`step_explorer`: parameter values by name,
-        and optionally ``"linear": False`` for the nonlinear simulation.
-
-    Returns
-    -------
-    linear : bool
-        ``False`` when the curve integrates the nonlinear equations.
-    params : dict
-        The parameter overrides, ``{name: value}``.
-
-    Examples
-    --------
-    >>> split_curve({"linear": False, "m": 2.0})
-    (False, {'m': 2.0})
-    """
-    params = {k: v for k, v in overrides.items() if k != "linear"}
-    return bool(overrides.get("linear", True)), params
-
-
-def describe_metrics(metrics, unit):
-    """One line of text for the key numbers of a step response.
-
-    Parameters
-    ----------
-    metrics : dict
-        As returned by :func:`ee3002.metrics.step_metrics`.
-    unit : str
-        Unit of the response.
-
-    Returns
-    -------
-    str
-        E.g. ``"steady state 10 m/s, rise time 43.9 s, settling time 78.2 s,
-        overshoot 0 %"``.
-    """
-    if not metrics["settled"]:
-        return (f"not settled within the window (integrating or undamped): "
-                f"final value {metrics['final']:.4g} {unit}, peak {metrics['peak']:.4g} {unit}")
-    return (f"steady state {metrics['final']:.4g} {unit}, "
-            f"rise time {metrics['rise_time']:.3g} s, "
-            f"settling time (2 %) {metrics['settling_time']:.3g} s, "
-            f"overshoot {metrics['overshoot']:.3g} %")
+    params = parameter_values(description, values)
+    steps = {s["name"]: float(values[s["name"]]) for s in description["sliders"]
+             if s["kind"] == "step"}
+    inputs = [i["name"] for i in description["inputs"]]
+    outputs = [o["name"] for o in description["outputs"]]
+    systems, windows = [], []
+    for curve in description["curves"]:
+        here = {**params, **curve["overrides"]}
+        per_output = []
+        for o in outputs:
+            pairs = [(i, model.tf(o, i, **here)) for i in inputs]
+            per_output.append(pairs)
+            active = [g for i, g in pairs if steps[i] != 0] or [pairs[0][1]]
+            poles = np.concatenate([np.asarray(g.poles()) for g in active])
+            windows.append(desc.time_window(poles, description["model_t_final"]))
+        systems.append(per_output)
+    t_final = span or description["t_final"] or max(windows)
+    time = np.linspace(0.0, float(t_final), description["n_points"])
+    ys, numbers = [], []
+    for curve, per_output in zip(description["curves"], systems):
+        here = {**params, **curve["overrides"]}
+        curve_y, curve_numbers = [], []
+        for o, pairs in zip(outputs, per_output):
+            if not curve["linear"]:
+                y = np.asarray(model.step(timepts=time, output=o, input=inputs[0],
+                                          amplitude=steps[inputs[0]], linear=False,
+                                          **here).outputs, dtype=float)
+            else:
+                y = np.zeros_like(time)
+                for i in inputs:
+                    if steps[i] != 0:
+                        y = y + np.asarray(model.step(timepts=time, output=o, input=i,
+                                                      amplitude=steps[i], **here).outputs,
+                                           dtype=float)
+            rails = description["rails"].get(o)
+            if rails:
+                y = np.clip(y, rails[0], rails[1])
+            curve_y.append(y)
+            curve_numbers.append(key_numbers(time, y, pairs, steps, rails=rails))
+        ys.append(curve_y)
+        numbers.append(curve_numbers)
+    return {"time": time, "y": ys, "numbers": numbers, "systems": systems,
+            "t_final": float(t_final)}
 
 
 class Explorer:
-    """Live step response of a model under a slider for each parameter.
+    """Live step responses of a model under a slider for each parameter and input.
 
     Parameters
     ----------
     model : ee3002.system.Model
         The model to explore.
-    output, input : str, optional
-        Signals to plot; default to the model's main pair.
+    outputs : str or sequence of str, optional
+        Outputs shown (outputs of one unit share a plot); default the
+        model's explorer default, else its main output.
     curves : dict, optional
-        ``{label: overrides}``, one curve each.  Overrides replace slider
-        values (``{"La": 0.0}``) or select the nonlinear simulation
-        (``{"linear": False}``).  Default: one curve, no overrides.
+        ``{label: overrides}``, one curve each: slider values replaced
+        (``{"La": 0.0}``) or the nonlinear simulation (``{"linear": False}``).
     t_final : float, optional
-        Plotted duration [s]; defaults to ``model.t_final``.
+        A fixed window [s]; default: the window follows the dynamics.
+    steps : dict, optional
+        ``{input: default step}``; the main input defaults to
+        ``model.step_amplitude``, the others to 0.
+    views : sequence of str, optional
+        ``"step"``, ``"poles"``, ``"bode"``; default step and poles.
+    rails, tie : optional
+        As for :func:`ee3002.explorer_description.describe`.
+    output : str, optional
+        One output (the same as ``outputs=output``).
     amplitude : float, optional
-        Default step size, in the input's unit; defaults to
-        ``model.step_amplitude``.
+        The main input's default step (the same as ``steps={main: amplitude}``).
 
     Attributes
     ----------
+    description : dict
+        The UI-neutral description both front-ends are built from.
     sliders : dict
-        ``{name: ipywidgets slider}`` for every parameter, and
-        ``"amplitude"`` for the step size.
-    reset_button : ipywidgets.Button
-        Restores every slider's default.
+        ``{name: ipywidgets slider}``: every parameter, then every input's step.
+    values : dict
+        Every slider's value, SI units (read-only view; use :meth:`set`).
+    key_numbers : dict
+        The first curve's first output's key numbers.
     figure : matplotlib.figure.Figure
         The one figure, redrawn in place.
-    lines : list of matplotlib.lines.Line2D
-        One per curve.
-    numbers : ipywidgets.HTML
-        The key numbers, as text.
     widget : ipywidgets.VBox
         Everything, ready to display.
     """
 
-    def __init__(self, model, output=None, input=None, curves=None, t_final=None,
-                 amplitude=None):
+    def __init__(self, model, outputs=None, curves=None, t_final=None, steps=None, views=None,
+                 rails=None, tie=None, output=None, amplitude=None):
         import ipywidgets as widgets
-        from matplotlib.figure import Figure
-        from matplotlib.ticker import MaxNLocator
 
+        if output is not None:
+            outputs = output if outputs is None else outputs
+        if amplitude is not None:
+            steps = {model.inputs[0]: float(amplitude), **(steps or {})}
         self.model = model
-        self.output = model._check_signal(output, "output")
-        self.input = model._check_signal(input, "input")
-        self.curves = dict(curves or {"step response": {}})
-        for overrides in self.curves.values():
-            model.values(**split_curve(overrides)[1])
-        self.timepts = model.default_timepts(t_final)
-        self.controls = controls(model, amplitude)
-        self.sliders = {c["name"]: self._slider(widgets, c) for c in self.controls}
+        self.description = desc.describe(model, outputs=outputs, curves=curves, t_final=t_final,
+                                          steps=steps, views=views, rails=rails, tie=tie)
+        self.output = self.description["outputs"][0]["name"]
+        self.span = None
+        self.sliders = {s["name"]: self._slider(widgets, s) for s in self.description["sliders"]}
+        tie = self.description["tie"]
+        self.tie_box = None
+        if tie:
+            self.tie_box = widgets.Checkbox(value=True, indent=False,
+                                            description=f"tie {tie[0]} = {tie[1]} (equal in SI units)")
+            self.tie_box.observe(self._tie_changed, names="value")
+        self.span_box = widgets.BoundedFloatText(value=0.0, min=0.0, max=1e6,
+                                                 description="window [s]",
+                                                 tooltip="0: follow the dynamics",
+                                                 layout=widgets.Layout(width="16em"))
+        self.span_box.observe(lambda change: self.set(span=change["new"] or None), names="value")
         self.reset_button = widgets.Button(description="Reset", icon="undo",
                                            tooltip="restore the default values")
         self.reset_button.on_click(lambda _button: self.reset())
-        self.figure = Figure(figsize=(7.0, 3.6), dpi=96)
-        # Fixed layout; with several curves, room above the plot for the legend.
-        self.figure.subplots_adjust(left=0.13, right=0.97, bottom=0.14,
-                                    top=0.95 if len(self.curves) == 1 else 0.9)
-        self.axes = self.figure.add_subplot()
-        out = model.signals[self.output]
-        self.axes.set_xlabel("time t [s]")
-        self.axes.set_ylabel(f"{out.name} [{out.unit}]")
-        self.axes.grid(True, alpha=0.3)
-        # About five intervals, as the in-page explorer: each tick label costs
-        # ~1 ms whenever the y range changes (see _render).
-        self.axes.yaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
-        self.lines = [self.axes.plot(self.timepts, np.zeros_like(self.timepts), label=label)[0]
-                      for label in self.curves]
-        if len(self.lines) > 1:
-            # Above the plot, right-aligned, as in the in-page explorer: it
-            # never hides a curve and is drawn once, with the static layer.
-            self.axes.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), ncols=len(self.lines),
-                             frameon=False, borderaxespad=0.2)
-        self._canvas = self._static = self._static_key = None
-        self._axis_layers = collections.OrderedDict()
+        self._build_figure()
         self.image = widgets.Image(format="png", layout=widgets.Layout(max_width="100%"))
         self.numbers = widgets.HTML()
+        self._quiet = False
         for slider in self.sliders.values():
             slider.observe(self.update, names="value")
+        out_names = ", ".join(o["html"] for o in self.description["outputs"])
+        extras = [self.tie_box] if self.tie_box else []
         self.widget = widgets.VBox([
-            widgets.HTML(f"<b>{model.title}</b>: step response of {out.name}"),
-            *self.sliders.values(), self.reset_button, self.image, self.numbers])
+            widgets.HTML(f"<b>{html.escape(model.title)}</b>: step response of {out_names}"),
+            *self.sliders.values(), *extras,
+            widgets.HBox([self.reset_button, self.span_box]), self.image, self.numbers])
+        self._tie_changed()
         self.update()
 
+    # ------------------------------------------------------------- widgets
     @staticmethod
-    def _slider(widgets, control):
-        label = f"{control['html']} [{control['unit']}]" if control["unit"] else control["html"]
+    def _slider(widgets, s):
+        symbol = s["html"]
+        label = f"{symbol} [{s['unit']}]" if s["unit"] else symbol
         common = dict(description=label, description_allow_html=True, continuous_update=True,
                       style={"description_width": "9em"}, layout=widgets.Layout(width="34em"),
-                      tooltip=control["description"])
-        low, high = control["min"], control["max"]
-        if control["scale"] == "log0":
-            grid = sorted(set(slider_positions(control).tolist()) | {control["default"]})
-            return widgets.SelectionSlider(options=[(f"{v:.3g}", v) for v in grid],
-                                           value=control["default"], **common)
-        if control["scale"] == "log":
-            return widgets.FloatLogSlider(value=control["default"], base=10,
-                                          min=math.log10(low), max=math.log10(high),
-                                          step=math.log10(high / low) / STEPS,
-                                          readout_format=".3g", **common)
-        return widgets.FloatSlider(value=control["default"], min=low, max=high,
-                                   step=(high - low) / STEPS, readout_format=".3g", **common)
+                      tooltip=s["description"], readout=False)
+        low, high = s["min"], s["max"]
+        if s["scale"] == "log0":
+            grid = sorted(set(slider_positions(s).tolist()) | {s["default"]})
+            slider = widgets.SelectionSlider(options=[(desc.engineering(v, s["unit"]), v)
+                                                      for v in grid],
+                                             value=s["default"], **{**common, "readout": True})
+        elif s["scale"] == "log":
+            slider = widgets.FloatLogSlider(value=s["default"], base=10, min=math.log10(low),
+                                            max=math.log10(high),
+                                            step=math.log10(high / low) / desc.STEPS, **common)
+        else:
+            slider = widgets.FloatSlider(value=s["default"], min=low, max=high,
+                                         step=(high - low) / desc.STEPS, **common)
+        return slider
 
+    def _tie_changed(self, change=None):
+        tie = self.description["tie"]
+        if not tie:
+            return
+        self.sliders[tie[1]].layout.display = "none" if self.tie_box.value else None
+        self.sliders[tie[0]].description = (
+            f"{self.sliders[tie[0]].description.split(' = ')[0].split(' [')[0]}"
+            + (" = " + self._html(tie[1]) if self.tie_box.value else "")
+            + f" [{self.model.parameters[tie[0]].unit}]")
+        if change is not None:
+            self.update()
+
+    def _html(self, name):
+        return next(s["html"] for s in self.description["sliders"] if s["name"] == name)
+
+    # ------------------------------------------------------------ contract
+    @property
     def values(self):
-        """Current parameter values from the sliders.
-
-        Returns
-        -------
-        dict
-            ``{name: float}`` for every parameter (not the step size).
-        """
-        return {n: s.value for n, s in self.sliders.items() if n != "amplitude"}
-
-    def responses(self):
-        """Step responses at the current slider values, one per curve.
-
-        Returns
-        -------
-        list of control.TimeResponseData
-        """
-        values = self.values()
-        result = []
-        for overrides in self.curves.values():
-            linear, params = split_curve(overrides)
-            result.append(self.model.step(
-                timepts=self.timepts, output=self.output, input=self.input,
-                amplitude=self.sliders["amplitude"].value, linear=linear,
-                **{**values, **params}))
+        """Every slider's value, ``{name: float}`` in SI units (parameters,
+        then each input's step by the input's name); a tied parameter shows
+        the value it follows."""
+        result = {n: float(s.value) for n, s in self.sliders.items()}
+        tie = self.description["tie"]
+        if tie and self.tie_box.value:
+            result[tie[1]] = result[tie[0]]
         return result
 
+    def set(self, **values):
+        """Set sliders by name, then redraw once.
+
+        Parameters
+        ----------
+        **values : float
+            Parameters by name, each input's step by the input's name
+            (``ex.set(v1=1.0, v2=0.5)``), ``tied=False`` to untie, and
+            ``span`` (a fixed window [s], ``None`` to follow the dynamics).
+
+        Raises
+        ------
+        ValueError
+            For an unknown name or a non-physical value.
+        """
+        unknown = set(values) - set(self.sliders) - {"tied", "span"}
+        if unknown:
+            raise ValueError(f"unknown slider {sorted(unknown)[0]!r}; valid: "
+                             + ", ".join([*self.sliders, "span"] + (["tied"] if self.tie_box else [])))
+        params = {n: v for n, v in values.items() if n in self.model.parameters}
+        self.model.values(**params)
+        for n, v in values.items():
+            if n in self.sliders and not math.isfinite(float(v)):
+                raise ValueError(f"{n} = {v!r} must be finite")
+        if "span" in values and values["span"] is not None:
+            if not (math.isfinite(float(values["span"])) and float(values["span"]) > 0):
+                raise ValueError(f"span = {values['span']!r} s must be finite and > 0 s")
+        self._quiet = True
+        try:
+            if "tied" in values and self.tie_box:
+                self.tie_box.value = bool(values["tied"])
+            for n, v in values.items():
+                if n not in self.sliders:
+                    continue
+                slider = self.sliders[n]
+                if hasattr(slider, "options"):
+                    options = [o[1] for o in slider.options]
+                    if float(v) not in options:
+                        slider.options = sorted(set(options) | {float(v)})
+                        slider.options = [(desc.engineering(o, self.model.parameters[n].unit), o)
+                                          for o in slider.options]
+                slider.value = float(v)
+                tie = self.description["tie"]
+                if tie and n == tie[1] and self.tie_box.value and "tied" not in values:
+                    self.tie_box.value = False
+            if "span" in values:
+                self.span = None if values["span"] is None else float(values["span"])
+        finally:
+            self._quiet = False
+        self.update()
+
+    @property
+    def key_numbers(self):
+        """The first curve's first output's key numbers
+        (:func:`ee3002.metrics.key_numbers`)."""
+        return self.result["numbers"][0][0]
+
+    def responses(self):
+        """The current curves: :func:`evaluate` at the sliders' values."""
+        values = self.values
+        if self.tie_box:
+            values["tied"] = self.tie_box.value
+        return evaluate(self.model, self.description, values, self.span)
+
     def update(self, change=None):
-        """Recompute every curve and redraw the figure in place."""
-        unit = self.model.signals[self.output].unit
-        lines = []
-        for line, label, resp in zip(self.lines, self.curves, self.responses()):
-            y = np.asarray(resp.outputs, dtype=float)
-            line.set_ydata(y)
-            lines.append(f"<li>{label}: {describe_metrics(step_metrics(resp.time, y), unit)}</li>")
-        self.axes.set_ylim(*self._round_limits())
+        """Recompute every curve and key number and redraw the figure in place."""
+        if self._quiet:
+            return
+        self.result = self.responses()
+        self._draw()
         self.image.value = self._render()
-        self.numbers.value = f"<ul aria-live='polite'>{''.join(lines)}</ul>"
+        self.numbers.value = self._numbers_html()
+
+    def reset(self):
+        """Restore every slider to its default (and tie, and the window)."""
+        defaults = {s["name"]: s["default"] for s in self.description["sliders"]}
+        extra = {"tied": True} if self.tie_box else {}
+        self.set(**defaults, **extra, span=None)
 
     # ------------------------------------------------------------- drawing
-    # A full matplotlib draw of this figure is mostly the layout and
-    # rasterising of text (~1 ms a tick label), and PIL's PNG encoder spends
-    # longer on its adaptive row filters than on compressing.  So the figure
-    # is drawn in layers: everything but the y axis, curves and spines once
-    # (x axis, labels, legend); the y axis over it once per y range (rounded
-    # to ticks, the last AXIS_LAYERS kept); then, every update, the curves
-    # and spines on a copy of that layer.  The pixels are those of a full
-    # draw, in matplotlib's z-order.
+    def _build_figure(self):
+        from matplotlib.figure import Figure
+        from matplotlib.ticker import MaxNLocator
 
-    def _round_limits(self):
-        """y limits on tick marks around every curve (as in the in-page
-        explorer), so that the axis stays put under small slider moves."""
-        finite = [y[np.isfinite(y)] for y in
-                  (np.asarray(line.get_ydata(), dtype=float) for line in self.lines)]
-        finite = [y for y in finite if y.size]
-        if not finite:
-            return -1.0, 1.0
-        locator = self.axes.yaxis.get_major_locator()
-        lo, hi = locator.nonsingular(min(float(y.min()) for y in finite),
-                                     max(float(y.max()) for y in finite))
-        ticks = locator.tick_values(lo, hi)
-        return float(ticks[0]), float(ticks[-1])
+        d = self.description
+        views, plots = d["views"], d["plots"]
+        rows = len(plots) + (1 if "bode" in views else 0)
+        wide = "poles" in views
+        self.figure = Figure(figsize=(9.6 if wide else 7.0, 0.5 + 2.5 * rows), dpi=96,
+                             layout="constrained")
+        grid = self.figure.add_gridspec(rows, 3 if wide else 2,
+                                        width_ratios=[1.6, 1.6, 1.25][:3 if wide else 2])
+        self.step_axes, self.lines, self._units, self._names = [], [], [], []
+        signals = {o["name"]: o for o in d["outputs"]}
+        for k, group in enumerate(plots):
+            ax = self.figure.add_subplot(grid[k, :2], sharex=self.step_axes[0] if k else None)
+            unit = signals[group[0]]["unit"]
+            names = ", ".join(signals[n]["html"].replace("<sub>", "$_{").replace("</sub>", "}$")
+                              for n in group)
+            ax.set_ylabel(f"{names} [{unit}]" if unit else names)
+            self._units.append(unit)
+            self._names.append(names)
+            ax.grid(True, alpha=0.3)
+            ax.yaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
+            for c, curve in enumerate(d["curves"]):
+                for j, name in enumerate(group):
+                    label = curve["label"] if len(group) == 1 else \
+                        (f"{curve['label']}: " if len(d["curves"]) > 1 else "") + \
+                        signals[name]["html"].replace("<sub>", "$_{").replace("</sub>", "}$")
+                    line, = ax.plot([0, 1], [0, 0], color=COLOURS[(c + j) % 4],
+                                    linestyle=DASHES[(c + 2 * j) % 4], lw=1.8, label=label,
+                                    clip_on=False)
+                    self.lines.append((line, c, d["outputs"].index(signals[name])))
+            if len(d["curves"]) > 1 or len(group) > 1:
+                ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=4, frameon=False,
+                          borderaxespad=0.1, fontsize="small")
+            self.step_axes.append(ax)
+        self.step_axes[-1].set_xlabel("time t [s]")
+        self.pz_axes = None
+        if wide:
+            ax = self.figure.add_subplot(grid[:len(plots), 2])
+            ax.set_aspect("equal")
+            ax.set_xlim(-1.08, 1.08)
+            ax.set_ylim(-1.08, 1.08)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.set_title("poles × and zeros ○ (log-polar)", fontsize="small")
+            self.pz_axes = ax
+        self.bode_axes = None
+        if "bode" in views:
+            mag = self.figure.add_subplot(grid[-1, 0])
+            phase = self.figure.add_subplot(grid[-1, 1], sharex=mag)
+            for ax, label in ((mag, "|G(jω)| [dB]"), (phase, "phase [°]")):
+                ax.set_xscale("log")
+                ax.set_xlabel("ω [rad/s]")
+                ax.set_ylabel(label)
+                ax.grid(True, alpha=0.3, which="both")
+            self.bode_axes = (mag, phase)
+            self.bode_lines = (mag.plot([1, 10], [0, 0], color=COLOURS[0])[0],
+                               phase.plot([1, 10], [0, 0], color=COLOURS[0])[0])
+        self._canvas = None
 
+    def _draw(self):
+        r = self.result
+        t = r["time"]
+        scale, t_unit = _time_scale(r["t_final"])
+        for k, ax in enumerate(self.step_axes):
+            ax.set_xlim(0, r["t_final"] * scale)
+            mine = [(line, r["y"][c][o]) for line, c, o in self.lines if line.axes is ax]
+            big = max(float(np.max(np.abs(y[np.isfinite(y)]), initial=0.0)) for _, y in mine)
+            factor, unit = desc.axis_scale(big, self._units[k])
+            for line, y in mine:
+                line.set_data(t * scale, y * factor)
+            ax.set_ylim(*_round_limits(ax, [y * factor for _, y in mine]))
+            ax.set_ylabel(f"{self._names[k]} [{unit}]" if unit else self._names[k])
+        self.step_axes[-1].set_xlabel(f"time t [{t_unit}]")
+        numbers = r["numbers"][0][0]
+        if self.pz_axes is not None:
+            self._draw_pz(numbers["poles"], numbers["zeros"])
+        if self.bode_axes is not None:
+            g = r["systems"][0][0][0][1]
+            w = desc.bode_frequencies(list(numbers["poles"]) + list(numbers["zeros"]))
+            resp = np.asarray(g(1j * w), dtype=complex).ravel()
+            with np.errstate(divide="ignore"):
+                mag = 20 * np.log10(np.abs(resp))
+            phase = desc.unwrapped_phase(resp)
+            for line, data, ax in zip(self.bode_lines, (mag, phase), self.bode_axes):
+                line.set_data(w, data)
+                ax.set_xlim(w[0], w[-1])
+                finite = data[np.isfinite(data)]
+                if finite.size:  # on multiples of 20 dB or 45°: the ticks stay put
+                    unit = 20.0 if ax is self.bode_axes[0] else 45.0
+                    lo = math.floor(float(finite.min()) / unit - 0.05) * unit
+                    hi = math.ceil(float(finite.max()) / unit + 0.05) * unit
+                    ax.set_ylim(lo, hi)
+
+    def _draw_pz(self, poles, zeros):
+        ax = self.pz_axes
+        frame = desc.log_polar_frame(list(poles) + list(zeros))
+        if frame != getattr(self, "_pz_frame", None):
+            for artist in getattr(self, "_pz_rings", []):
+                artist.remove()
+            low, high = frame
+            theta = np.linspace(0, 2 * np.pi, 121)
+            rings = [ax.plot([-1.05, 1.05], [0, 0], color="0.6", lw=0.6)[0],
+                     ax.plot([0, 0], [-1.05, 1.05], color="0.6", lw=0.6)[0]]
+            for k in range(low, high + 1):
+                r = desc.LOG_POLAR_INNER + (1 - desc.LOG_POLAR_INNER) * (k - low) / (high - low)
+                rings.append(ax.plot(r * np.cos(theta), r * np.sin(theta), color="0.75",
+                                     lw=0.6)[0])
+                rings.append(ax.text(r * 0.71, r * 0.71, f"10$^{{{k}}}$", fontsize=8,
+                                     color="0.35"))
+            self._pz_rings, self._pz_frame = rings, frame
+        if not hasattr(self, "_pz_markers"):
+            self._pz_markers = [ax.plot([], [], linestyle="none", marker=m, ms=8, mfc="none",
+                                        mew=2, color=c)[0]
+                                for m, c in (("x", COLOURS[1]), ("o", COLOURS[0]))]
+            ax.text(-1.05, -1.07, "left half plane: stable\nrings: |s| in rad/s",
+                    fontsize=7, color="0.35", va="bottom")
+        for marker, points in zip(self._pz_markers, (poles, zeros)):
+            xy = np.array([desc.log_polar(p, frame) for p in points]).reshape(-1, 2)
+            marker.set_data(xy[:, 0], xy[:, 1])
+
+    def _dynamic(self):
+        """Artists redrawn every update, and those redrawn when limits change."""
+        lines = [line for line, _, _ in self.lines]
+        axes = list(self.step_axes) + list(self.bode_axes or ())
+        if self.bode_axes:
+            lines += list(self.bode_lines)
+        if self.pz_axes is not None:
+            lines += list(self._pz_markers)
+        axis_artists = [a for ax in axes for a in (ax.xaxis, ax.yaxis)]
+        axis_artists += list(getattr(self, "_pz_rings", []))
+        spines = [sp for ax in axes for sp in ax.spines.values()]
+        return lines, axis_artists, spines
+
+    # The full draw of this figure is mostly the layout and rasterising of
+    # text (~1 ms a tick label; 88 ms with step and poles views, measured).
+    # So it is drawn in layers: everything that never changes once (labels,
+    # legend, titles); the axes' ticks over it once per set of limits (the
+    # last AXIS_LAYERS kept); then, every update, the curves and spines on
+    # a copy of that layer.  The pixels are those of a full draw.
     def _render(self):
-        """The figure as PNG bytes, redrawn through the cached layers."""
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-        if self._canvas is None:
-            self._canvas = FigureCanvasAgg(self.figure)
-        canvas, axes = self._canvas, self.axes
-        static_key = (tuple(self.figure.bbox.size), axes.get_xlim())
-        if self._static_key != static_key:
-            layered = [axes.yaxis, *self.lines, *axes.spines.values()]
-            for artist in layered:
+        canvas = self._canvas
+        if canvas is None:
+            canvas = self._canvas = FigureCanvasAgg(self.figure)
+            canvas.draw()
+            self.figure.set_layout_engine("none")  # the layout stays put
+            self._static, self._layers = None, {}
+        lines, axis_artists, spines = self._dynamic()
+        if self._static is None:
+            hidden = lines + axis_artists + spines
+            for artist in hidden:
                 artist.set_visible(False)
             try:
                 canvas.draw()
             finally:
-                for artist in layered:
+                for artist in hidden:
                     artist.set_visible(True)
             self._static = canvas.copy_from_bbox(self.figure.bbox)
-            self._static_key = static_key
-            self._axis_layers.clear()
-        axis_key = axes.get_ylim()
-        if axis_key in self._axis_layers:
-            self._axis_layers.move_to_end(axis_key)
-            canvas.restore_region(self._axis_layers[axis_key])
+        key = (tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xlabel(), ax.get_ylabel())
+                     for ax in list(self.step_axes) + list(self.bode_axes or ())),
+               getattr(self, "_pz_frame", None))
+        if key in self._layers:
+            canvas.restore_region(self._layers[key])
         else:
             canvas.restore_region(self._static)
-            axes.draw_artist(axes.yaxis)
-            self._axis_layers[axis_key] = canvas.copy_from_bbox(self.figure.bbox)
-            if len(self._axis_layers) > AXIS_LAYERS:
-                self._axis_layers.popitem(last=False)
-        for line in self.lines:
-            axes.draw_artist(line)
-        for spine in axes.spines.values():
-            axes.draw_artist(spine)
+            for artist in axis_artists:
+                artist.axes.draw_artist(artist)
+            self._layers[key] = canvas.copy_from_bbox(self.figure.bbox)
+            if len(self._layers) > AXIS_LAYERS:
+                self._layers.pop(next(iter(self._layers)))
+        for artist in lines + spines:
+            artist.axes.draw_artist(artist)
         return _png(np.asarray(canvas.buffer_rgba()))
 
-    def reset(self):
-        """Restore every slider to its default; the plot follows."""
-        for control in self.controls:
-            self.sliders[control["name"]].value = control["default"]
+    def _numbers_html(self):
+        d, r = self.description, self.result
+        items = []
+        input_unit = d["inputs"][0]["unit"]
+        for c, curve in enumerate(d["curves"]):
+            for o, out in enumerate(d["outputs"]):
+                who = []
+                if len(d["curves"]) > 1:
+                    who.append(html.escape(curve["label"]))
+                if len(d["outputs"]) > 1:
+                    who.append(out["html"])
+                words = desc.sentences(r["numbers"][c][o], out["unit"], input_unit)
+                head = (", ".join(who) + ": ") if who else ""
+                items.append(f"<li>{head}{html.escape('; '.join(words[:1]))}<br>"
+                             f"<small>{html.escape('; '.join(words[1:]))}</small></li>")
+        return f"<ul aria-live='polite'>{''.join(items)}</ul>"
 
     def spec(self):
-        """The in-page explorer's description (see :mod:`ee3002.web`)."""
+        """The in-page explorer's spec (see :mod:`ee3002.web`)."""
         from ee3002.web import explorer_spec
 
-        return explorer_spec(self.model, output=self.output, input=self.input,
-                             curves=self.curves, t_final=float(self.timepts[-1]),
-                             amplitude=self.controls[-1]["default"])
+        return explorer_spec(self.model, description=self.description)
 
     def _repr_mimebundle_(self, **kwargs):
         from ee3002.web import explorer_html
@@ -382,6 +549,33 @@ class Explorer:
         bundle = self.widget._repr_mimebundle_(**kwargs)
         bundle["text/html"] = explorer_html(self.spec())
         return bundle
+
+
+def _time_scale(t_final):
+    """Factor and unit for the time axis: s, ms or µs."""
+    if t_final <= 5e-5:
+        return 1e6, "µs"
+    if t_final <= 0.05:
+        return 1e3, "ms"
+    return 1.0, "s"
+
+
+def _round_limits(ax, ys):
+    """y limits on tick marks around every curve with a margin, so that a
+    curve on a limit never hides under the frame."""
+    finite = [y[np.isfinite(y)] for y in ys]
+    finite = [y for y in finite if y.size]
+    if not finite:
+        return -1.0, 1.0
+    lo = min(0.0, min(float(y.min()) for y in finite))
+    hi = max(0.0, max(float(y.max()) for y in finite))
+    if hi - lo == 0:
+        lo, hi = -1.0, 1.0
+    pad = 0.04 * (hi - lo)
+    locator = ax.yaxis.get_major_locator()
+    lo, hi = locator.nonsingular(lo - (pad if lo < 0 else 0), hi + (pad if hi > 0 else 0))
+    ticks = locator.tick_values(lo, hi)
+    return float(ticks[0]), float(ticks[-1])
 
 
 def _png(rgba, level=1):
@@ -402,33 +596,45 @@ def _png(rgba, level=1):
             + chunk(b"IDAT", zlib.compress(rows.tobytes(), level)) + chunk(b"IEND", b""))
 
 
-def step_explorer(model, output=None, input=None, curves=None, t_final=None, amplitude=None):
-    """Sliders for every parameter of `model` and a live step-response plot.
+def step_explorer(model, outputs=None, curves=None, t_final=None, steps=None, views=None,
+                  rails=None, tie=None, output=None, amplitude=None):
+    """Sliders for every parameter and input of `model`, live plots and key numbers.
 
     Parameters
     ----------
     model : ee3002.system.Model or str
         The model, or its name.
-    output, input : str, optional
-        Signals to plot; default to the model's main pair.
+    outputs : str or sequence of str, optional
+        Outputs shown, e.g. ``("theta2", "theta1")`` for the disk drive.
     curves : dict, optional
         ``{label: overrides}``; e.g. ``{"linearised": {}, "nonlinear":
         {"linear": False}}`` for the pendulum, ``{"with La": {}, "La = 0":
         {"La": 0.0}}`` for the DC motor.
     t_final : float, optional
-        Plotted duration [s].
+        A fixed window [s]; default: it follows the dynamics.
+    steps : dict, optional
+        Default step of each input, e.g. ``{"v2": 0.5}``.
+    views : sequence of str, optional
+        ``("step", "poles", "bode")`` or a part of it (with ``"step"``).
+    rails : dict, optional
+        ``{output: (low, high)}`` supply rails; ``{}`` for none.
+    tie : tuple of str or False, optional
+        Two parameters offered as one slider (``("Kt", "Ke")``).
+    output : str, optional
+        One output (as ``outputs=output``).
     amplitude : float, optional
-        Default step size, in the input's unit.
+        The main input's default step.
 
     Returns
     -------
     Explorer
-        Displays as live widgets in JupyterLab and as the in-page
-        explorer in the static book.
+        Displays as live widgets in JupyterLab and as the in-page explorer
+        in the static book; ``ex.set(...)``, ``ex.values`` and
+        ``ex.key_numbers`` hold the same numbers.
     """
     if isinstance(model, str):
         from ee3002.catalog import model as lookup
 
         model = lookup(model)
-    return Explorer(model, output=output, input=input, curves=curves, t_final=t_final,
-                    amplitude=amplitude)
+    return Explorer(model, outputs=outputs, curves=curves, t_final=t_final, steps=steps,
+                    views=views, rails=rails, tie=tie, output=output, amplitude=amplitude)

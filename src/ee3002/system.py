@@ -349,6 +349,78 @@ class Model:
         """
         return self._state_space_form(self._zeros(self.values(**params)))
 
+    # ---------------------------------------------- what explorers need
+    # (public API for ee3002.explorer_description and ee3002.web)
+    def signal(self, name=None, kind="output"):
+        """Name of an output or input, checked; the main one by default.
+
+        Parameters
+        ----------
+        name : str, optional
+            Signal name; ``None`` gives the main output (or input).
+        kind : {"output", "input"}
+            Which list `name` must belong to.
+
+        Returns
+        -------
+        str
+
+        Raises
+        ------
+        ValueError
+            For a name that is not one of the model's outputs (inputs);
+            the message lists the valid ones.
+        """
+        return self._check_signal(name, kind)
+
+    @property
+    def signal_names(self):
+        """``{sympy signal f(t): name}`` for every signal of the model."""
+        return self._names
+
+    def symbolic_state_space(self, zeros=()):
+        """Symbolic ``A, B, C, D`` with the parameters in `zeros` set to 0.
+
+        Parameters
+        ----------
+        zeros : iterable of str, optional
+            Names of parameters (``allow_zero`` ones) substituted by zero
+            before the derivation (``{"La"}`` drops the DC motor's current
+            state).
+
+        Returns
+        -------
+        ee3002.derive.StateSpaceForm
+            Matrices symbolic in the parameters; ``C`` and ``D`` have a row
+            per output, then per internal signal; ``B`` a column per input.
+        """
+        return self._state_space_form(frozenset(zeros))
+
+    @functools.cache
+    def transfer_function_coefficients(self, output, input, zeros=frozenset()):
+        """Symbolic numerator and denominator coefficients of ``Y(s)/U(s)``.
+
+        Parameters
+        ----------
+        output, input : str
+            Signal names.
+        zeros : frozenset of str, optional
+            Parameters substituted by zero before the derivation.
+
+        Returns
+        -------
+        num, den : tuple of sympy.Expr
+            Coefficients in decreasing powers of ``s`` of the cancelled
+            rational function (common factors removed by ``sympy.cancel``),
+            symbolic in the parameters; :meth:`tf` evaluates the same ones.
+        """
+        output, input = self._check_signal(output, "output"), self._check_signal(input, "input")
+        g = self._transfer_matrix(frozenset(zeros))[self.outputs.index(output),
+                                                    self.inputs.index(input)]
+        num, den = sp.fraction(sp.cancel(g))
+        return (tuple(sp.Poly(num, derive.s).all_coeffs()),
+                tuple(sp.Poly(den, derive.s).all_coeffs()))
+
     @functools.cache
     def _ss_function(self, zeros):
         form = self._state_space_form(zeros)

@@ -85,3 +85,8 @@ def build():
     ]
     return Model("dc_motor", "DC motor", params, [va], [theta, omega, ia], equations,
                   t_final=0.1, step_amplitude=1.0)
+
+
+# --- explorer defaults (read by ee3002.explorer_description.model_defaults) ---
+EXPLORER = {"tie": ("Kt", "Ke")}  # Kt = Ke in SI units (energy balance)
+# --- end of explorer defaults ---

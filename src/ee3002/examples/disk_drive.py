@@ -56,3 +56,8 @@ def build():
     ]
     return Model("disk_drive", "Disk-drive read head", [i1, i2, k, b], [mc, md], [th2, th1],
                   equations, t_final=2e-3, step_amplitude=1e-3)
+
+
+# --- explorer defaults (read by ee3002.explorer_description.model_defaults) ---
+EXPLORER = {"outputs": ("theta2", "theta1")}  # the flexibility shows between θ1 and θ2
+# --- end of explorer defaults ---

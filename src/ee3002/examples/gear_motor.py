@@ -66,3 +66,8 @@ def build():
     return Model("gear_motor", "DC gear motor", params, [va],
                   [theta_l, omega_l, theta_m, ia], equations, t_final=0.25, internal=[tau],
                   step_amplitude=1.0)
+
+
+# --- explorer defaults (read by ee3002.explorer_description.model_defaults) ---
+EXPLORER = {"tie": ("Kt", "Ke")}  # Kt = Ke in SI units (energy balance)
+# --- end of explorer defaults ---

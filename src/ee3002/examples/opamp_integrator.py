@@ -43,3 +43,8 @@ def build():
     equations = [sp.Eq(vin.symbol / rin.symbol + c.symbol * d(vo.symbol), 0)]
     return Model("opamp_integrator", "Op-amp integrator", [rin, c], [vin], [vo], equations,
                   t_final=1.0, step_amplitude=1.0)
+
+
+# --- explorer defaults (read by ee3002.explorer_description.model_defaults) ---
+EXPLORER = {"rails": {"vo": (-15.0, 15.0)}}  # a ±15 V supply
+# --- end of explorer defaults ---

@@ -47,3 +47,8 @@ def build():
     equations = [sp.Eq(v1.symbol / R1 + v2.symbol / R2 + vo.symbol / RF, 0)]
     return Model("opamp_summer", "Op-amp summer", [r1, r2, rf], [v1, v2], [vo], equations,
                   t_final=1.0, step_amplitude=1.0)
+
+
+# --- explorer defaults (read by ee3002.explorer_description.model_defaults) ---
+EXPLORER = {"rails": {"vo": (-15.0, 15.0)}}  # a ±15 V supply
+# --- end of explorer defaults ---

@@ -1,13 +1,18 @@
 /* ee3002 in-page step-response explorer: a dependency-free runtime (ES2017).
  *
- * A spec (made by python's ee3002.web.explorer_spec) carries the sliders and
- * the model's numerics as JavaScript source printed by sympy.  This file
+ * A spec (python's ee3002.web.explorer_spec: the UI-neutral description of
+ * ee3002.explorer_description plus numerics) carries the sliders and the
+ * model's numerics as JavaScript source printed by sympy.  This file
  * evaluates it: linear curves exactly, by the matrix exponential of
- * [[A, B], [0, 0]] dt (Pade 13, scaling and squaring, as scipy's expm);
+ * [[A, B u], [0, 0]] dt (Pade 13, scaling and squaring, as python's);
  * nonlinear curves by an adaptive Dormand-Prince 8(5,3) integrator (as
- * python's); key numbers by a port of ee3002.metrics.step_metrics.  mount()
- * builds the sliders, an SVG plot and a text alternative.  No network, no
- * fonts, no libraries.
+ * python's); poles and zeros as the eigenvalues of companion matrices
+ * (balancing, then Hessenberg QR: EISPACK's hqr); key numbers, the time
+ * window and the words by ports of ee3002.metrics and
+ * ee3002.explorer_description.  mount() builds the sliders, SVG plots
+ * (step responses, a log-polar pole-zero map, a Bode view) and the key
+ * numbers as text and as data-key elements.  No network, no fonts, no
+ * libraries.
  */
 (function () {
   "use strict";
@@ -122,6 +127,7 @@
     return X;
   }
 
+
   // ---------------------------------------------------------------- responses
   function timeGrid(tFinal, count) {
     // numpy.linspace(0, tFinal, count), bit for bit
@@ -131,31 +137,6 @@
     return t;
   }
 
-  function linearResponse(abcd, u, dt, count) {
-    const [A, B, C, D] = abcd, n = B.length, y = new Float64Array(count);
-    if (n === 0) return y.fill(D * u);
-    const m = n + 1, M = new Float64Array(m * m);
-    for (let i = 0; i < n; i++) {
-      for (let j = 0; j < n; j++) M[i * m + j] = A[i][j] * dt;
-      M[i * m + n] = B[i] * dt;
-    }
-    const E = expm(M, m);
-    let x = new Float64Array(n), next = new Float64Array(n);
-    const du = D * u;
-    y[0] = du;
-    for (let k = 1; k < count; k++) {
-      let out = du;
-      for (let i = 0; i < n; i++) {
-        let s = E[i * m + n] * u;
-        for (let j = 0; j < n; j++) s += E[i * m + j] * x[j];
-        next[i] = s;
-        out += C[i] * s;
-      }
-      [x, next] = [next, x];
-      y[k] = out;
-    }
-    return y;
-  }
 
   // Dormand-Prince 8(5,3) (Hairer, Norsett and Wanner, Solving Ordinary
   // Differential Equations I, II.10).  Its tableau comes with the spec
@@ -226,139 +207,538 @@
     return true;
   }
 
+
+  /** States' step response: x(k dt) for the constant input B u, exactly,
+   * through exp([[A, B u], [0, 0]] dt); returns y[o][k] = C_o x + D_o u. */
+  function linearResponses(abcd, u, dt, count) {
+    const [A, B, C, D] = abcd, n = A.length, k = C.length;
+    const ys = Array.from({length: k}, () => new Float64Array(count));
+    const du = D.map(row => row.reduce((s, d, j) => s + d * u[j], 0));
+    if (n === 0) { ys.forEach((y, o) => y.fill(du[o])); return ys; }
+    const m = n + 1, M = new Float64Array(m * m);
+    for (let i = 0; i < n; i++) {
+      let bu = 0;
+      for (let j = 0; j < u.length; j++) bu += B[i][j] * u[j];
+      for (let j = 0; j < n; j++) M[i * m + j] = A[i][j] * dt;
+      M[i * m + n] = bu * dt;
+    }
+    const E = expm(M, m);
+    let x = new Float64Array(n), next = new Float64Array(n);
+    for (let o = 0; o < k; o++) ys[o][0] = du[o];
+    for (let t = 1; t < count; t++) {
+      for (let i = 0; i < n; i++) {
+        let s = E[i * m + n];
+        for (let j = 0; j < n; j++) s += E[i * m + j] * x[j];
+        next[i] = s;
+      }
+      [x, next] = [next, x];
+      for (let o = 0; o < k; o++) {
+        let s = du[o];
+        const c = C[o];
+        for (let i = 0; i < n; i++) s += c[i] * x[i];
+        ys[o][t] = s;
+      }
+    }
+    return ys;
+  }
+
+  // ------------------------------------------------------ polynomial roots
+  /** Eigenvalues of an upper Hessenberg matrix (a[1..n][1..n], overwritten)
+   * by the shifted QR algorithm (EISPACK hqr; Numerical Recipes 11.6).
+   * Returns [[re, im], ...] or null if it does not converge. */
+  function hqr(a, n) {
+    const out = [];
+    let anorm = 0, nn = n, t = 0, p = 0, q = 0, r = 0, s = 0, w = 0, x = 0, y = 0, z = 0;
+    for (let i = 1; i <= n; i++) for (let j = Math.max(i - 1, 1); j <= n; j++) anorm += Math.abs(a[i][j]);
+    while (nn >= 1) {
+      let its = 0, l;
+      do {
+        for (l = nn; l >= 2; l--) {
+          s = Math.abs(a[l - 1][l - 1]) + Math.abs(a[l][l]);
+          if (s === 0) s = anorm;
+          if (Math.abs(a[l][l - 1]) + s === s) { a[l][l - 1] = 0; break; }
+        }
+        x = a[nn][nn];
+        if (l === nn) {
+          out.push([x + t, 0]);
+          nn--;
+        } else {
+          y = a[nn - 1][nn - 1];
+          w = a[nn][nn - 1] * a[nn - 1][nn];
+          if (l === nn - 1) {
+            p = 0.5 * (y - x);
+            q = p * p + w;
+            z = Math.sqrt(Math.abs(q));
+            x += t;
+            if (q >= 0) {
+              z = p + (p >= 0 ? Math.abs(z) : -Math.abs(z));
+              out.push([x + z, 0], [z ? x - w / z : x + z, 0]);
+            } else {
+              out.push([x + p, z], [x + p, -z]);
+            }
+            nn -= 2;
+          } else {
+            if (its === 60) return null;
+            if (its === 10 || its === 20) {
+              t += x;
+              for (let i = 1; i <= nn; i++) a[i][i] -= x;
+              s = Math.abs(a[nn][nn - 1]) + Math.abs(a[nn - 1][nn - 2]);
+              y = x = 0.75 * s;
+              w = -0.4375 * s * s;
+            }
+            ++its;
+            let m;
+            for (m = nn - 2; m >= l; m--) {
+              z = a[m][m];
+              r = x - z;
+              s = y - z;
+              p = (r * s - w) / a[m + 1][m] + a[m][m + 1];
+              q = a[m + 1][m + 1] - z - r - s;
+              r = a[m + 2][m + 1];
+              s = Math.abs(p) + Math.abs(q) + Math.abs(r);
+              p /= s; q /= s; r /= s;
+              if (m === l) break;
+              const u = Math.abs(a[m][m - 1]) * (Math.abs(q) + Math.abs(r));
+              const v = Math.abs(p) * (Math.abs(a[m - 1][m - 1]) + Math.abs(z) + Math.abs(a[m + 1][m + 1]));
+              if (u + v === v) break;
+            }
+            for (let i = m + 2; i <= nn; i++) {
+              a[i][i - 2] = 0;
+              if (i !== m + 2) a[i][i - 3] = 0;
+            }
+            for (let k = m; k <= nn - 1; k++) {
+              if (k !== m) {
+                p = a[k][k - 1];
+                q = a[k + 1][k - 1];
+                r = k !== nn - 1 ? a[k + 2][k - 1] : 0;
+                if ((x = Math.abs(p) + Math.abs(q) + Math.abs(r)) !== 0) { p /= x; q /= x; r /= x; }
+              }
+              const norm = Math.sqrt(p * p + q * q + r * r);
+              if ((s = p >= 0 ? norm : -norm) !== 0) {
+                if (k === m) {
+                  if (l !== m) a[k][k - 1] = -a[k][k - 1];
+                } else a[k][k - 1] = -s * x;
+                p += s;
+                x = p / s; y = q / s; z = r / s; q /= p; r /= p;
+                for (let j = k; j <= nn; j++) {
+                  p = a[k][j] + q * a[k + 1][j];
+                  if (k !== nn - 1) { p += r * a[k + 2][j]; a[k + 2][j] -= p * z; }
+                  a[k + 1][j] -= p * y;
+                  a[k][j] -= p * x;
+                }
+                const mmin = nn < k + 3 ? nn : k + 3;
+                for (let i = l; i <= mmin; i++) {
+                  p = x * a[i][k] + y * a[i][k + 1];
+                  if (k !== nn - 1) { p += z * a[i][k + 2]; a[i][k + 2] -= p * r; }
+                  a[i][k + 1] -= p * q;
+                  a[i][k] -= p;
+                }
+              }
+            }
+          }
+        }
+      } while (l < nn - 1);
+    }
+    return out;
+  }
+
+  /** Roots of c[0] s^n + ... + c[n] as [[re, im], ...], as numpy.roots:
+   * trailing zero coefficients give roots at 0, the rest are the
+   * eigenvalues of the balanced companion matrix. */
+  function roots(coeffs) {
+    let c = Array.from(coeffs, Number), lead = 0;
+    while (lead < c.length && c[lead] === 0) lead++;
+    c = c.slice(lead);
+    const result = [];
+    while (c.length > 1 && c[c.length - 1] === 0) { c.pop(); result.push([0, 0]); }
+    const n = c.length - 1;
+    if (n < 1) return result;
+    const flat = new Float64Array(n * n);
+    for (let j = 0; j < n; j++) flat[j] = -c[j + 1] / c[0];
+    for (let i = 1; i < n; i++) flat[i * n + i - 1] = 1;
+    balance(flat, n);
+    const a = Array.from({length: n + 1}, (_, i) => {
+      const row = new Float64Array(n + 1);
+      if (i) for (let j = 1; j <= n; j++) row[j] = flat[(i - 1) * n + j - 1];
+      return row;
+    });
+    const eig = hqr(a, n) || Array.from({length: n}, () => [NaN, NaN]);
+    return result.concat(eig);
+  }
+
+  // ----------------------------------------------- key numbers (ee3002.metrics)
+  const SETTLING_BAND = 0.02, RISE_LIMITS = [0.1, 0.9], POLE_TOLERANCE = 1e-9, OVERSHOOT_FLOOR = 1e-6;
+  const size = p => Math.hypot(p[0], p[1]);
+  const poleTolerance = ps => POLE_TOLERANCE * ps.reduce((m, p) => Math.max(m, size(p)), 0);
+  const sortPoles = ps => ps.slice().sort((a, b) => size(a) - size(b) || a[1] - b[1]);
+  const atZero = (ps, eps) => ps.filter(p => size(p) <= eps).length;
+
+  /** A transfer function {num, den, poles, zeros} from its coefficients,
+   * the denominator made monic (as ee3002's Model.tf). */
+  function transfer(numDen) {
+    let [num, den] = numDen;
+    const lead = den[0];
+    num = num.map(v => v / lead);
+    den = den.map(v => v / lead);
+    return {num, den, poles: roots(den), zeros: roots(num)};
+  }
+
+  const dcOf = g => g.num[g.num.length - 1] / g.den[g.den.length - 1];
+
+  /** control.step_info's rise time, settling time and overshoot with the
+   * final value given (NaN where it gives NaN). */
+  function stepInfo(time, y, final) {
+    const sgn = Math.sign(final), len = y.length, nan = {rise: NaN, settle: NaN, overshoot: NaN};
+    let low = -1, high = -1, lastOut = -1, top = -Infinity;
+    for (let k = 0; k < len; k++) {
+      if (low < 0 && sgn * (y[k] - RISE_LIMITS[0] * final) >= 0) low = k;
+      if (high < 0 && sgn * (y[k] - RISE_LIMITS[1] * final) >= 0) high = k;
+      if (Math.abs(y[k] / final - 1) >= SETTLING_BAND) lastOut = k;
+      if (sgn * y[k] > top) top = sgn * y[k];
+    }
+    if (low < 0 || high < 0) return nan;
+    const settled = lastOut + 1, dy = Math.abs(top) - Math.abs(final);
+    return {rise: time[high] - time[low], settle: settled < len ? time[settled] : NaN,
+      overshoot: dy > 0 ? Math.abs(100 * dy / final) : 0};
+  }
+
+  /** Port of ee3002.metrics.key_numbers; systems: [{input, tf}] main first. */
+  function keyNumbers(time, y, systems, steps, rails) {
+    const active = systems.filter(s => steps[s.input] !== 0);
+    const use = active.length ? active : systems.slice(0, 1);
+    const poles = sortPoles([].concat(...use.map(s => s.tf.poles)));
+    const main = systems[0].tf, dc = dcOf(main);
+    const r = {behaviour: "flat", steady_state: null, settled: null, rise_time: null,
+      settling_time: null, overshoot: null, peak: null, peak_time: null, jump: null,
+      dc_gain: Number.isFinite(dc) ? dc : null, poles, zeros: sortPoles(main.zeros),
+      final_rate: null, rate_order: null, frequency: null, saturated: false,
+      saturation_time: null, t_final: time[time.length - 1]};
+    const finite = y.every(Number.isFinite);
+    if (!active.length || (finite && y.every(v => v === 0))) return r;
+    if (finite) {
+      let k = 0;
+      for (let i = 1; i < y.length; i++) if (Math.abs(y[i]) > Math.abs(y[k])) k = i;
+      r.peak = y[k]; r.peak_time = time[k]; r.jump = y[0] !== 0 ? y[0] : null;
+    }
+    const eps = poleTolerance(poles);
+    if (rails) {
+      const k = y.findIndex(v => v <= rails[0] || v >= rails[1]);
+      if (k >= 0) { r.saturated = true; r.saturation_time = time[k]; }
+    }
+    const steady = () => active.reduce((s, a) => s + steps[a.input] * dcOf(a.tf), 0);
+    const undamped = poles.filter(p => Math.abs(p[0]) <= eps && eps < Math.abs(p[1]));
+    if (!poles.length) {
+      Object.assign(r, {behaviour: "static", settled: true, steady_state: steady()});
+    } else if (poles.some(p => p[0] > eps)) {
+      Object.assign(r, {behaviour: "unstable", settled: false});
+    } else if (undamped.length) {
+      Object.assign(r, {behaviour: "oscillates", settled: false,
+        frequency: Math.min(...undamped.map(p => Math.abs(p[1])))});
+    } else if (atZero(poles, eps)) {
+      const order = Math.max(...active.map(a => atZero(a.tf.poles, eps)));
+      let rate = 0;
+      for (const a of active) {
+        if (atZero(a.tf.poles, eps) !== order) continue;
+        const {num, den} = a.tf;
+        rate += steps[a.input] * num[num.length - 1] / den[den.length - 1 - order];
+      }
+      Object.assign(r, {behaviour: "grows", settled: false, final_rate: rate, rate_order: order});
+    } else {
+      const final = steady();
+      Object.assign(r, {behaviour: "settles", steady_state: final});
+      if (final !== 0 && finite) {
+        const info = stepInfo(time, y, final);
+        r.settled = Number.isFinite(info.settle);
+        r.rise_time = Number.isFinite(info.rise) ? info.rise : null;
+        r.settling_time = r.settled ? info.settle : null;
+        r.overshoot = Number.isFinite(info.overshoot) ? (info.overshoot < OVERSHOOT_FLOOR ? 0 : info.overshoot) : null;
+      } else r.settled = true;
+    }
+    if (r.saturated) {
+      const ss = r.steady_state, rate = r.final_rate;
+      if ((ss !== null && !(rails[0] < ss && ss < rails[1])) || (rate !== null && rate !== 0)) {
+        Object.assign(r, {behaviour: "saturates", steady_state: (ss !== null ? ss : rate) > 0 ? rails[1] : rails[0],
+          settled: null, rise_time: null, settling_time: null, overshoot: null});
+      }
+    }
+    return r;
+  }
+
+  // ------------------------------------ the window (ee3002.explorer_description)
+  function niceCeil(x) {
+    x *= 1 - 1e-9;
+    const e = Math.floor(Math.log10(x));
+    for (const m of [1, 2, 5, 10]) if (m * Math.pow(10, e) >= x) return Number((m * Math.pow(10, e)).toPrecision(12));
+    return Number(Math.pow(10, e + 1).toPrecision(12));
+  }
+
+  function timeWindow(poles, modelT) {
+    const eps = poleTolerance(poles);
+    if (poles.some(p => p[0] > eps)) return modelT;
+    const spans = poles.filter(p => p[0] < -eps).map(p => 6 / -p[0])
+      .concat(poles.filter(p => Math.abs(p[0]) <= eps && Math.abs(p[1]) > eps).map(p => 4 * 2 * Math.PI / Math.abs(p[1])));
+    return spans.length ? niceCeil(Math.max(...spans)) : modelT;
+  }
+
   const compiled = new WeakMap();
 
   function compile(spec) {
     let c = compiled.get(spec);
     if (!c) {
       /* eslint-disable no-new-func */
-      const nl = spec.nonlinear;
+      const nl = spec.nonlinear, tf = {};
+      for (const key in spec.tf.code) tf[key] = new Function("p", spec.tf.code[key]);
       c = {
         linear: spec.linear.variants.map(v => new Function("p", v.code)),
+        tf,
         constants: nl && new Function("u", "p", nl.constants),
         rhs: nl && new Function("x", "c", "out", "o", nl.rhs),
         // one per spec, so that its calls of rhs stay monomorphic (inlined)
         step: nl && new Function("rhs", "c", "x", "xn", "stage", "k", "h", stepSource(nl.n_states, nl.tableau)),
-        output: nl && new Function("x", "u", "p", nl.output),
+        outputs: nl && new Function("x", "u", "p", nl.outputs),
         initial: nl && new Function("p", nl.initial),
-        time: timeGrid(spec.t_final, spec.n_points),
       };
       compiled.set(spec, c);
     }
     return c;
   }
 
-  /** Step response of one curve of a spec.
-   * params: {name: value} (defaults fill the rest, the curve's overrides
-   * win); amplitude in the input's unit (default: the spec's).  Returns
-   * {time [s], y [output unit]} as Float64Arrays. */
-  function stepResponse(spec, params, amplitude, curveIndex) {
-    return {time: compile(spec).time.slice(), y: response(spec, params, amplitude, curveIndex)};
-  }
-
-  function response(spec, params, amplitude, curveIndex) {
-    const code = compile(spec), curve = spec.curves[curveIndex || 0];
+  /** Slider values (parameters and steps by name, "tied") -> parameter values. */
+  function parameterValues(spec, values) {
     const p = {};
-    for (const s of spec.parameters) p[s.name] = s.default;
-    Object.assign(p, params || {}, curve.overrides);
-    const u = amplitude == null ? spec.amplitude.default : Number(amplitude);
-    const time = code.time, count = time.length;
-    if (curve.linear) {
-      const key = spec.linear.allow_zero.filter(name => p[name] === 0).join(",");
-      const abcd = code.linear[spec.linear.select[key]](p);
-      return linearResponse(abcd, u, spec.t_final / (count - 1), count);
-    }
-    const [x0, u0] = code.initial(p), inputs = u0.slice(), y = new Float64Array(count);
-    inputs[spec.nonlinear.input_index] += u;
-    const ok = integrate(code, code.constants(inputs, p), x0, time,
-      (k, x) => { y[k] = code.output(x, inputs, p); });
-    if (!ok) y.fill(NaN);
-    return y;
+    for (const s of spec.sliders) if (s.kind === "parameter") p[s.name] = s.name in values ? Number(values[s.name]) : s.default;
+    if (spec.tie && values.tied !== false) p[spec.tie[1]] = p[spec.tie[0]];
+    return p;
   }
 
-  // ------------------------------------------------------------------ metrics
-  const SETTLING_BAND = 0.02, RISE_LIMITS = [0.1, 0.9];
+  /** Everything a view shows at the given slider values (port of
+   * ee3002.explorer.evaluate): {time, y[curve][output], numbers[curve][output],
+   * systems[curve][output], t_final}. */
+  function evaluate(spec, values, span) {
+    values = values || {};
+    const code = compile(spec), params = parameterValues(spec, values);
+    const steps = {};
+    for (const s of spec.sliders) if (s.kind === "step") steps[s.name] = s.name in values ? Number(values[s.name]) : s.default;
+    const inputs = spec.inputs.map(i => i.name), u = inputs.map(n => steps[n]);
+    const windows = [], systems = spec.curves.map(curve => {
+      const p = Object.assign({}, params, curve.overrides);
+      const key = spec.tf.allow_zero.filter(n => p[n] === 0).join(",");
+      return code.tf[key](p).map(perInput => {
+        const pairs = perInput.map((nd, i) => ({input: inputs[i], tf: transfer(nd)}));
+        const act = pairs.filter(s => steps[s.input] !== 0);
+        windows.push(timeWindow([].concat(...(act.length ? act : pairs.slice(0, 1)).map(s => s.tf.poles)), spec.model_t_final));
+        return pairs;
+      });
+    });
+    const tFinal = span || spec.t_final || Math.max(...windows), count = spec.n_points;
+    const time = timeGrid(tFinal, count), dt = tFinal / (count - 1);
+    const y = spec.curves.map((curve, ci) => {
+      const p = Object.assign({}, params, curve.overrides);
+      let ys;
+      if (curve.linear) {
+        const key = spec.linear.allow_zero.filter(n => p[n] === 0).join(",");
+        ys = linearResponses(code.linear[spec.linear.select[key]](p), u, dt, count);
+      } else {
+        const [x0, u0] = code.initial(p), inp = u0.slice();
+        inp[spec.nonlinear.input_index] += u[0];
+        ys = spec.outputs.map(() => new Float64Array(count));
+        const ok = integrate(code, code.constants(inp, p), x0, time, (k, x) => {
+          const o = code.outputs(x, inp, p);
+          for (let j = 0; j < ys.length; j++) ys[j][k] = o[j];
+        });
+        if (!ok) ys.forEach(a => a.fill(NaN));
+      }
+      spec.outputs.forEach((o, j) => {
+        const rail = spec.rails[o.name];
+        if (rail) for (let k = 0; k < count; k++) ys[j][k] = Math.min(rail[1], Math.max(rail[0], ys[j][k]));
+      });
+      return ys;
+    });
+    const numbers = y.map((ys, ci) => ys.map((yo, j) => keyNumbers(time, yo, systems[ci][j], steps, spec.rails[spec.outputs[j].name])));
+    return {time, y, numbers, systems, t_final: tFinal};
+  }
 
-  /** Port of ee3002.metrics.step_metrics: same keys, same definitions. */
-  function metrics(time, y) {
-    const len = y.length, yf = y[len - 1], change = yf;
-    let kPeak = 0, best = -Infinity, finite = true;
-    for (let i = 0; i < len; i++) {
-      const a = Math.abs(y[i]);
-      if (!Number.isFinite(y[i])) finite = false;
-      if (Number.isNaN(a)) { if (best === best) { kPeak = i; best = NaN; } } else if (a > best) { kPeak = i; best = a; }
+  // --------------------------------------------- words (ee3002.explorer_description)
+  const PREFIXES = {"-4": "p", "-3": "n", "-2": "µ", "-1": "m", "0": "", "1": "k", "2": "M", "3": "G"};
+  const superscript = n => String(n).replace(/[-0-9]/g, c => "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"["-0123456789".indexOf(c)]);
+  const minus = t => t.replace(/-/g, "−");
+
+  function gfmt(v, digits) {
+    // python's f"{v:.{digits}g}"
+    if (v === 0) return "0";
+    const e = Math.floor(Math.log10(Math.abs(Number(v.toPrecision(digits)))));
+    if (e < -4 || e >= digits) {
+      const [m, x] = v.toExponential(digits - 1).split("e");
+      return m.replace(/\.?0+$/, "") + "e" + (x[0] === "-" ? "-" : "+") + String(Math.abs(Number(x))).padStart(2, "0");
     }
-    const result = {final: yf, peak: y[kPeak], settled: false,
-      rise_time: null, settling_time: null, overshoot: null};
-    if (change === 0 || !finite) return result;
-    const band = SETTLING_BAND * Math.abs(change);
-    for (let i = len - Math.max(2, Math.floor(len / 10)); i < len; i++) {
-      if (Math.abs(y[i] - yf) > band) return result;
+    const d = Math.max(0, digits - 1 - e), f = Math.pow(10, d), scaled = v * f;
+    // an exact tie rounds to even, as python (toFixed rounds it up); with at
+    // most 10 binary fraction digits, v * f is exact and the test is sound
+    if (Number.isInteger(v * 1024) && !Number.isInteger(scaled) && Number.isInteger(2 * scaled)) {
+      const down = Math.floor(scaled), n = down % 2 === 0 ? down : down + 1;
+      return String(Number((n / f).toFixed(d)));
     }
-    // One pass over the fractions y / change, as python's: the first
-    // crossings of the rise limits, their maximum, the last sample outside
-    // the band.
-    let low = -1, high = -1, top = -Infinity, lastOut = -1;
-    for (let i = 0; i < len; i++) {
-      const f = y[i] / change;
-      if (low < 0 && f >= RISE_LIMITS[0]) low = i;
-      if (high < 0 && f >= RISE_LIMITS[1]) high = i;
-      if (f > top) top = f;
-      if (Math.abs(y[i] - yf) > band) lastOut = i;
+    return String(Number(v.toFixed(d)));
+  }
+
+  /** Port of ee3002.explorer_description.engineering. */
+  function engineering(value, unit, digits) {
+    unit = unit || ""; digits = digits || 3;
+    const space = unit ? " " : "";
+    if (value === 0 || !Number.isFinite(value)) {
+      const text = value === 0 ? "0" : value === Infinity ? "∞" : value === -Infinity ? "−∞" : "—";
+      return text + space + unit;
     }
-    const kSettle = lastOut < 0 ? 0 : Math.min(lastOut + 1, len - 1);
-    result.settled = true;
-    // never crossed: index 0, as numpy.argmax of an all-false array
-    result.rise_time = time[Math.max(high, 0)] - time[Math.max(low, 0)];
-    result.settling_time = time[kSettle] - time[0];
-    result.overshoot = Math.max(0, top - 1) * 100;
-    return result;
+    const power = Math.floor(Math.log10(Math.abs(Number(Math.abs(value).toExponential(digits - 1)))));
+    const group = Math.floor(power / 3);
+    const prefixed = !!unit && !/^(kg|%|°)/.test(unit) && String(group) in PREFIXES;
+    let mantissa, suffix;
+    if (prefixed) { mantissa = value / Math.pow(10, 3 * group); suffix = " " + PREFIXES[group] + unit; }
+    else if (power >= -3 && power < 4) { mantissa = value; suffix = space + unit; }
+    else { mantissa = value / Math.pow(10, 3 * group); suffix = " × 10" + superscript(3 * group) + space + unit; }
+    const text = Math.abs(mantissa) < Math.pow(10, digits) ? gfmt(mantissa, digits) : mantissa.toFixed(0);
+    if (text.includes("e")) return engineering(Number(value.toExponential(digits - 1)), unit, digits);
+    return minus(text) + suffix;
+  }
+
+  function plain(v) {
+    if (v === 0) return "0";
+    if (Math.abs(v) >= 1e-3 && Math.abs(v) < 1e5) return minus(String(Number(gfmt(v, 3))));
+    const [m, e] = v.toExponential(2).split("e");
+    return minus(m.replace(/\.?0+$/, "") + "·10" + superscript(Number(e)));
+  }
+
+  function rateUnit(unit, order) {
+    if (order <= 0) return unit;
+    if (unit.endsWith("/s")) return order === 1 ? unit + "²" : unit + superscript(order + 1);
+    return unit + "/s" + (order === 1 ? "" : superscript(order));
+  }
+
+  function poleText(p) {
+    const eps = POLE_TOLERANCE * size(p);
+    if (size(p) <= eps || size(p) === 0) return "0";
+    if (Math.abs(p[1]) <= eps) return `${plain(p[0])} (τ = ${engineering(1 / Math.abs(p[0]), "s")})`;
+    return `${plain(p[0])} ± ${plain(Math.abs(p[1]))}j (ωn = ${engineering(size(p), "rad/s")}, ζ = ${engineering(-p[0] / size(p))})`;
+  }
+
+  /** Port of ee3002.explorer_description.sentences. */
+  function sentences(n, unit, inputUnit) {
+    const e = engineering, kind = n.behaviour, out = [];
+    if (kind === "flat") out.push(`no step: the output stays at ${e(0, unit)}`);
+    else if (kind === "static") out.push(`static gain: the output is ${e(n.steady_state, unit)} at once (no dynamics: no rise or settling time)`);
+    else if (kind === "settles") {
+      let text = `steady state ${e(n.steady_state, unit)}`;
+      if (n.jump !== null && n.rise_time === 0) text += `; jumps at t = 0 to ${e(n.jump, unit)} (direct feed-through: no rise time)`;
+      else if (n.rise_time === 0) text += `; rises within one sample interval (< ${e(n.t_final / 1000, "s")})`;
+      else if (n.rise_time !== null) text += `; rise time (10–90 %) ${e(n.rise_time, "s")}`;
+      if (n.settled && n.settling_time !== null) text += `; settling time (2 %) ${e(n.settling_time, "s")}`;
+      else if (n.steady_state !== 0) text += `; not yet within 2 % at the end of the ${e(n.t_final, "s")} window`;
+      if (n.overshoot !== null) text += `; overshoot ${e(n.overshoot)} %`;
+      out.push(text);
+    } else if (kind === "grows") {
+      const what = n.rate_order === 1 ? "rate" : n.rate_order === 2 ? "acceleration" : `derivative of order ${n.rate_order}`;
+      out.push(`grows without bound (pole at s = 0): final ${what} ${e(n.final_rate, rateUnit(unit, n.rate_order))}`);
+    } else if (kind === "oscillates") {
+      out.push(`oscillates without decaying (poles on the jω axis) at ${e(n.frequency, "rad/s")} (${e(n.frequency / (2 * Math.PI), "Hz")})`);
+    } else if (kind === "unstable") out.push("unstable: a pole in the right half plane, the response grows without bound");
+    else if (kind === "saturates") out.push(`saturates: reaches the ${e(n.steady_state, unit)} rail at t = ${e(n.saturation_time, "s")} and stays there`);
+    if (kind !== "flat" && kind !== "static" && n.peak !== null) out[out.length - 1] += `; peak ${e(n.peak, unit)} at t = ${e(n.peak_time, "s")}`;
+    const upper = n.poles.filter(p => p[1] >= 0);
+    out.push(upper.length ? "poles: s = " + upper.map(poleText).join(", ") + " rad/s" : "no poles");
+    const zeros = n.zeros.filter(p => p[1] >= 0);
+    if (zeros.length) out.push("zeros: s = " + zeros.map(p => poleText(p).split(" (")[0]).join(", ") + " rad/s");
+    if (n.dc_gain !== null) out.push(`DC gain ${e(n.dc_gain, unit)} per ${inputUnit}`.trim());
+    return out;
+  }
+
+  // -------------------------------------------------- views (log-polar, Bode)
+  function logPolarFrame(points) {
+    const big = points.reduce((m, p) => Math.max(m, size(p)), 0);
+    const sizes = points.map(size).filter(a => a > 1e-9 * big);
+    if (!sizes.length) return [-1, 1];
+    const low = Math.floor(Math.log10(Math.min(...sizes)) + 1e-9);
+    const high = Math.ceil(Math.log10(Math.max(...sizes)) - 1e-9);
+    return [low, Math.max(high, low + 1)];
+  }
+
+  const INNER = 0.2;
+
+  function logPolar(p, frame) {
+    const [low, high] = frame, a = size(p);
+    if (a <= 1e-300 || Math.log10(a) < low - 1) return [0, 0];
+    const r = Math.max(0, INNER + (1 - INNER) * (Math.log10(a) - low) / (high - low));
+    return [r * p[0] / a, r * p[1] / a];
+  }
+
+  /** Magnitude [dB] and phase [°] of num/den at s = jω (phase as
+   * ee3002.explorer_description.unwrapped_phase). */
+  function bode(tf, omega) {
+    const mag = new Float64Array(omega.length), phase = new Float64Array(omega.length);
+    const at = (c, w) => {
+      let re = 0, im = 0;
+      for (const v of c) { const t = re * 0 - im * w; im = re * w + im * 0; re = t + v; }
+      return [re, im];
+    };
+    let last = 0;
+    omega.forEach((w, k) => {
+      const [nr, ni] = at(tf.num, w), [dr, di] = at(tf.den, w), d2 = dr * dr + di * di;
+      const re = (nr * dr + ni * di) / d2, im = (ni * dr - nr * di) / d2;
+      mag[k] = 20 * Math.log10(Math.hypot(re, im));
+      let ph = Math.atan2(im, re) * 180 / Math.PI;
+      if (k) ph += 360 * Math.round((last - ph) / 360);
+      phase[k] = last = ph;
+    });
+    const shift = 360 * Math.ceil((phase[0] - 90) / 360);
+    for (let k = 0; k < phase.length; k++) phase[k] -= shift;
+    return {mag, phase};
+  }
+
+  function bodeFrequencies(points, count) {
+    const [low, high] = logPolarFrame(points), n = count || 200, w = new Float64Array(n);
+    for (let k = 0; k < n; k++) w[k] = Math.pow(10, low - 1 + (high - low + 2) * k / (n - 1));
+    return w;
   }
 
   // ----------------------------------------------------------------------- UI
-  const SVG = "http://www.w3.org/2000/svg", W = 560, H = 330;
-  const BOX = {left: 64, right: 16, top: 30, bottom: 46};
-  const STEPS = 1000;  // slider positions
+  const SVG = "http://www.w3.org/2000/svg", STEPS = 1000;
+  const KEYS = ["behaviour", "steady_state", "settled", "rise_time", "settling_time", "overshoot",
+    "peak", "peak_time", "jump", "dc_gain", "poles", "zeros", "final_rate", "rate_order",
+    "frequency", "saturated", "saturation_time", "t_final"];
   const CSS = `
-.ee3002-explorer{--ee-accent:#1f6fb4;--ee-c0:#1f77b4;--ee-c1:#d95f02;--ee-c2:#2ca02c;--ee-c3:#9467bd;
- max-width:46rem;margin:1em 0;padding:.75em 1em;border:1px solid rgba(127,127,127,.45);border-radius:.4em}
-html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-c1:#f28e2b;--ee-c2:#59c259;--ee-c3:#b89ae0;
- color-scheme:dark;background:var(--pst-color-on-background,#1e1e1e);color:var(--pst-color-text-base,#ced6dd)}
+.ee3002-explorer{--ee-c0:#1f77b4;--ee-c1:#d95f02;--ee-c2:#2ca02c;--ee-c3:#9467bd;--ee-accent:#1f6fb4;
+ max-width:60rem;margin:1em 0;padding:.6em .8em;border:1px solid rgba(127,127,127,.45);border-radius:.4em;box-sizing:border-box;overflow-wrap:anywhere}
+html[data-theme=dark] .ee3002-explorer{--ee-c0:#5fb0ec;--ee-c1:#f28e2b;--ee-c2:#59c259;--ee-c3:#b89ae0;--ee-accent:#6cb4f0;
+ color-scheme:dark;background:var(--pst-color-background,#121212);color:var(--pst-color-text-base,#ced6dd)}
+html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .output:has(> .ee3002-explorer){background:transparent}
 .ee3002-explorer .ee-title{font-weight:600;margin:0 0 .5em}
-.ee3002-explorer .ee-controls{display:grid;grid-template-columns:max-content minmax(8em,1fr) minmax(8em,max-content);gap:.2em .8em;align-items:center}
+.ee3002-explorer .ee-controls{display:grid;grid-template-columns:max-content minmax(6em,1fr) 7.5em;gap:.15em .8em;align-items:center}
 .ee3002-explorer label{white-space:nowrap}
 .ee3002-explorer input[type=range]{width:100%;margin:0;accent-color:var(--ee-accent)}
+.ee3002-explorer input[type=number]{width:7em;font:inherit;color:inherit;background:transparent;border:1px solid rgba(127,127,127,.6);border-radius:.2em}
 .ee3002-explorer input:focus-visible,.ee3002-explorer button:focus-visible{outline:2px solid var(--ee-accent);outline-offset:2px}
 .ee3002-explorer output{font-variant-numeric:tabular-nums;white-space:nowrap}
-.ee3002-explorer button{font:inherit;margin:.5em 0 0;padding:.15em .9em;color:inherit;background:transparent;border:1px solid currentColor;border-radius:.3em;cursor:pointer}
-.ee3002-explorer svg{display:block;width:100%;height:auto;margin-top:.5em}
-.ee3002-explorer svg text{fill:currentColor;font-size:13px}
+.ee3002-explorer .ee-row{display:flex;flex-wrap:wrap;gap:.4em 1.2em;align-items:center;margin:.4em 0 0}
+.ee3002-explorer button{font:inherit;padding:.15em .9em;color:inherit;background:transparent;border:1px solid currentColor;border-radius:.3em;cursor:pointer}
+.ee3002-explorer .ee-plots{display:flex;flex-wrap:wrap;gap:.3em .8em;margin-top:.4em}
+.ee3002-explorer .ee-step{min-width:0}.ee3002-explorer .ee-pz{flex:1 1 12em;min-width:0;max-width:22em}.ee3002-explorer .ee-bode{flex:1 1 100%}
+.ee3002-explorer svg{display:block;width:100%;height:auto;overflow:visible}
+.ee3002-explorer svg text{fill:currentColor;font-size:12px}
 .ee3002-explorer .ee-axis{stroke:currentColor;fill:none}
-.ee3002-explorer .ee-grid{stroke:currentColor;stroke-opacity:.15;stroke-linecap:butt}
+.ee3002-explorer .ee-grid{stroke:currentColor;stroke-opacity:.15}
+.ee3002-explorer .ee-faint{stroke:currentColor;stroke-opacity:.35;fill:none}
 .ee3002-explorer .ee-curve{fill:none;stroke-width:2;stroke-linejoin:round}
 .ee3002-explorer .ee-c0{stroke:var(--ee-c0)}.ee3002-explorer .ee-c1{stroke:var(--ee-c1);stroke-dasharray:8 4}
 .ee3002-explorer .ee-c2{stroke:var(--ee-c2);stroke-dasharray:2 3}.ee3002-explorer .ee-c3{stroke:var(--ee-c3);stroke-dasharray:9 3 2 3}
-.ee3002-explorer .ee-metrics{margin:.5em 0 0;padding-left:1.2em}
+.ee3002-explorer .ee-pole{stroke:var(--ee-c1);stroke-width:2.2;fill:none}.ee3002-explorer .ee-zero{stroke:var(--ee-c0);stroke-width:2;fill:none}
+.ee3002-explorer .ee-legend{list-style:none;margin:.2em 0 0;padding:0;display:flex;flex-wrap:wrap;gap:0 1.2em;font-size:.9em}
+.ee3002-explorer .ee-legend svg{display:inline;width:28px;height:10px;vertical-align:middle;margin-right:.3em}
+.ee3002-explorer .ee-numbers{margin:.5em 0 0;padding-left:1.2em}.ee3002-explorer .ee-numbers small{display:block;opacity:.85}
 .ee3002-explorer .ee-box{margin:0;padding:0;border:0}.ee3002-explorer .ee-body{display:flow-root}
 .ee3002-explorer .ee-sized{contain:size layout}
+.ee3002-explorer .ee-slider{display:contents}.ee3002-explorer .ee-steps{flex:2 1 22em;min-width:0;display:grid;gap:.3em}
+@media (max-width:40rem){.ee3002-explorer .ee-controls{display:block}.ee3002-explorer .ee-slider{display:grid;grid-template-columns:1fr max-content;gap:0 .5em;margin:.1em 0 .35em}
+ .ee3002-explorer .ee-slider input[type=range]{grid-column:1/-1;grid-row:2}.ee3002-explorer label{white-space:normal}}
 @media print{.ee3002-explorer .ee-box{contain:none;height:auto!important}}`;
-
-  function fmt(v) {
-    if (v === 0) return "0";
-    if (!Number.isFinite(v)) return String(v);
-    const a = Math.abs(v);
-    if (a >= 1e-3 && a < 1e5) return String(Number(v.toPrecision(3)));
-    return v.toExponential(2).replace(/\.?0+e/, "e").replace("e+", "e");
-  }
-
-  function niceStep(span) {
-    const p = Math.pow(10, Math.floor(Math.log10(span))), f = span / p;
-    return (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * p;
-  }
-
-  function superscript(n) {
-    return String(n).replace(/[-0-9]/g, c => "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"["-0123456789".indexOf(c)]);
-  }
 
   function el(doc, tag, attrs, children, ns) {
     const e = ns ? doc.createElementNS(ns, tag) : doc.createElement(tag);
@@ -376,9 +756,7 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
       el(doc, "tspan", {"baseline-shift": "0"}, ["\u200b"], ns)];
   }
 
-  // Slider positions 0..STEPS, as ee3002.explorer.slider_positions: "linear",
-  // "log" (log10 of the value) or "log0" (0 at position 0, then log10 from
-  // min_positive at position 1 to max).
+  // Slider positions 0..STEPS, as ee3002.explorer_description.slider_positions.
   function toValue(s, pos) {
     if (pos <= 0) return s.min;
     if (pos >= STEPS) return s.max;
@@ -401,235 +779,424 @@ html[data-theme=dark] .ee3002-explorer{--ee-accent:#6cb4f0;--ee-c0:#5fb0ec;--ee-
     return Math.round(clamp((v - s.min) / (s.max - s.min)) * STEPS);
   }
 
-  // y coordinates with one decimal as text, by tenths (0 to H): turning
-  // fractional numbers into text was most of the cost of a curve's points.
-  let tenthsText = null;
+  function niceStep(span) {
+    const p = Math.pow(10, Math.floor(Math.log10(span))), f = span / p;
+    return (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * p;
+  }
 
-  function tenths() {
-    if (!tenthsText) tenthsText = Array.from({length: 10 * H + 1}, (_, i) => String(i / 10));
-    return tenthsText;
+  /** Limits on ticks around the data with a margin (as python's), so that a
+   * curve on a limit never hides under the frame. */
+  function yLimits(ys) {
+    let lo = 0, hi = 0;
+    for (const y of ys) for (const v of y) if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
+    if (hi - lo === 0) { lo = -1; hi = 1; }
+    const pad = 0.04 * (hi - lo);
+    if (lo < 0) lo -= pad;
+    if (hi > 0) hi += pad;
+    const step = niceStep((hi - lo) / 5);
+    return {lo: Math.floor(lo / step + 1e-9) * step, hi: Math.ceil(hi / step - 1e-9) * step, step};
+  }
+
+  /** The scale an axis unit takes for numbers up to `big`: SI prefix where
+   * the unit takes one, else × 10^n. */
+  function axisScale(big, unit) {
+    if (!(big > 0)) return {factor: 1, unit};
+    const group = Math.floor(Math.log10(big * (1 + 1e-9)) / 3);
+    if (group === 0 || group < -4 || group > 3) return {factor: 1, unit};
+    if (unit && !/^(kg|%|°)/.test(unit)) return {factor: Math.pow(10, -3 * group), unit: PREFIXES[group] + unit};
+    return {factor: Math.pow(10, -3 * group), unit: "×10" + superscript(3 * group) + (unit ? " " + unit : "")};
+  }
+
+  /** One plot frame in an SVG: a pool of ticks per axis, updated in place
+   * (nodes are never inserted or removed after building). */
+  function Frame(doc, svg, box, xLog) {
+    const g = el(doc, "g", {}, [], SVG), ticks = {x: [], y: []};
+    svg.append(g);
+    const rect = el(doc, "rect", {class: "ee-axis", x: box.x0, y: box.y1, width: box.x1 - box.x0, height: box.y0 - box.y1}, [], SVG);
+    function tick(axis, k) {
+      let t = ticks[axis][k];
+      if (!t) {
+        const text = doc.createTextNode("");
+        t = {line: el(doc, "line", {class: "ee-grid", x1: 0, x2: 0, y1: 0, y2: 0}, [], SVG),
+          label: el(doc, "text", axis === "x" ? {"text-anchor": "middle"} : {"text-anchor": "end"}, [text], SVG), text, at: null};
+        ticks[axis].push(t);
+        g.append(t.line, t.label);
+      }
+      return t;
+    }
+    function set(axis, list) {  // list of [position px, label]
+      const max = Math.max(list.length, ticks[axis].length, 12);
+      for (let k = 0; k < max; k++) {
+        const t = tick(axis, k), [at, label] = list[k] || [null, ""];
+        if (t.at !== at) {
+          t.at = at;
+          const a = at === null;
+          if (axis === "x") {
+            for (const [n, v] of [["x1", a ? 0 : at], ["x2", a ? 0 : at], ["y1", a ? 0 : box.y0], ["y2", a ? 0 : box.y1]]) t.line.setAttribute(n, v);
+            t.label.setAttribute("x", a ? 0 : at); t.label.setAttribute("y", a ? 0 : box.y0 + 15);
+          } else {
+            for (const [n, v] of [["x1", a ? 0 : box.x0], ["x2", a ? 0 : box.x1], ["y1", a ? 0 : at], ["y2", a ? 0 : at]]) t.line.setAttribute(n, v);
+            t.label.setAttribute("x", a ? 0 : box.x0 - 5); t.label.setAttribute("y", a ? 0 : at + 4);
+          }
+        }
+        if (t.text.data !== label) t.text.data = label;
+      }
+    }
+    const frame = {box, rect, x: null, y: null,
+      setX(lo, hi, scale) {
+        if (frame.x && frame.x.lo === lo && frame.x.hi === hi && frame.x.scale === scale) return false;
+        frame.x = {lo, hi, scale};
+        const list = [];
+        if (xLog) {
+          for (let e = Math.ceil(Math.log10(lo) - 1e-9); e <= Math.log10(hi) + 1e-9; e++) list.push([frame.px(Math.pow(10, e)), "10" + superscript(e)]);
+        } else {
+          const step = niceStep((hi - lo) * scale / 5), dec = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+          for (let k = 0, v = 0; v <= (hi - lo) * scale * (1 + 1e-9); v = (++k) * step) list.push([frame.px(lo + v / scale), v.toFixed(dec)]);
+        }
+        set("x", list);
+        return true;
+      },
+      setY(lim, factor) {
+        if (frame.y && frame.y.lo === lim.lo && frame.y.hi === lim.hi && frame.y.factor === factor) return false;
+        frame.y = Object.assign({factor}, lim);
+        const list = [], dec = Math.max(0, -Math.floor(Math.log10(lim.step * factor) + 1e-9));
+        for (let k = 0, v = lim.lo; v <= lim.hi + lim.step / 2; v = lim.lo + (++k) * lim.step) {
+          list.push([frame.py(v), minus((v * factor).toFixed(dec).replace(/^-(0\.?0*)$/, "$1"))]);
+        }
+        set("y", list);
+        return true;
+      },
+      px(v) {
+        const {lo, hi} = frame.x;
+        return xLog ? box.x0 + (Math.log10(v) - Math.log10(lo)) / (Math.log10(hi) - Math.log10(lo)) * (box.x1 - box.x0)
+          : box.x0 + (v - lo) / (hi - lo) * (box.x1 - box.x0);
+      },
+      py(v) { return box.y0 - (v - frame.y.lo) / (frame.y.hi - frame.y.lo) * (box.y0 - box.y1); },
+      /** polyline points of (xs, ys), y clamped to the frame */
+      points(xs, ys) {
+        const {lo, hi} = frame.y, parts = new Array(xs.length);
+        let prev = null;
+        let n = 0;
+        for (let k = 0; k < xs.length; k++) {
+          const v = Number.isFinite(ys[k]) ? Math.min(hi, Math.max(lo, ys[k])) : lo;
+          const y = Math.round(frame.py(v) * 10) / 10, x = Math.round(frame.px(xs[k]) * 10) / 10;
+          // the inner points of a horizontal run draw nothing: left out
+          if (k > 0 && k < xs.length - 1 && y === prev && Math.round(frame.py(Math.min(hi, Math.max(lo, Number.isFinite(ys[k + 1]) ? ys[k + 1] : lo))) * 10) / 10 === y) continue;
+          parts[n++] = x + "," + y;
+          prev = y;
+        }
+        parts.length = n;
+        return parts.join(" ");
+      }};
+    g.append(rect);
+    return frame;
   }
 
   let mounted = 0;
 
-  /** Build the explorer UI for spec inside element (its content is
-   * replaced); returns {update, reset, values}, values() giving
-   * {params, amplitude}. */
+  /** Build the explorer for spec inside element (its content is replaced);
+   * returns {update, reset, values, set, result}. */
   function mount(element, spec) {
     const doc = element.ownerDocument;
-    if (!doc.getElementById("ee3002-explorer-style")) {
-      doc.head.append(el(doc, "style", {id: "ee3002-explorer-style"}, [CSS]));
-    }
+    if (!doc.getElementById("ee3002-explorer-style")) doc.head.append(el(doc, "style", {id: "ee3002-explorer-style"}, [CSS]));
     const uid = (element.id || "ee3002-explorer") + "-" + (++mounted);
     element.classList.add("ee3002-explorer");
     element.textContent = "";
-    // box > body: see the ResizeObserver below.
+    element.setAttribute("data-explorer", spec.model);
+    element.setAttribute("data-output", spec.outputs[0].name);
     const box = el(doc, "div", {class: "ee-box"}), body = el(doc, "div", {class: "ee-body"});
     box.append(body);
     element.append(box);
-    const out = spec.output, inp = spec.input, unit = u => (u ? " [" + u + "]" : "");
-    body.append(el(doc, "p", {class: "ee-title"},
-      [spec.title + ": step response of the " + out.description + " to a step in the " + inp.description]));
+    const unitText = u => (u ? " [" + u + "]" : "");
+    const outNames = spec.outputs.map(o => o.description).join(", ");
+    body.append(el(doc, "p", {class: "ee-title"}, [spec.title + ": step response of the " + outNames]));
 
-    const sliders = spec.parameters.concat([Object.assign({}, spec.amplitude, {amplitude: true})]);
-    const values = [], inputs = [], readouts = [], nParams = spec.parameters.length;
-    const controls = el(doc, "div", {class: "ee-controls", role: "group", "aria-label": "parameters"});
-    sliders.forEach((s, i) => {
+    const state = {values: {}, tied: !!spec.tie, span: null};
+    const controls = el(doc, "div", {class: "ee-controls", role: "group", "aria-label": "parameters and steps"});
+    const rows = spec.sliders.map((s, i) => {
       const id = uid + "-" + i;
       const label = el(doc, "label", {for: id, title: s.description},
-        (s.amplitude ? ["step "] : []).concat(symbolNodes(doc, s.symbol), [unit(s.unit)]));
-      const input = el(doc, "input", {type: "range", id, min: 0, max: STEPS, step: 1,
-        "aria-describedby": id + "-out"});
+        (s.kind === "step" ? ["step in "] : []).concat(symbolNodes(doc, s.symbol)));
+      const tieText = doc.createTextNode("");
+      label.append(tieText, unitText(s.unit));
+      const input = el(doc, "input", {type: "range", id, min: 0, max: STEPS, step: 1, "data-parameter": s.name, "aria-describedby": id + "-out"});
       const readout = doc.createTextNode("");
+      const out = el(doc, "output", {id: id + "-out", for: id}, [readout]);
       input.addEventListener("input", () => {
-        values[i] = toValue(s, Number(input.value));
+        state.values[s.name] = toValue(s, Number(input.value));
         show(i);
         update();
       });
-      inputs.push(input);
-      readouts.push(readout);
-      controls.append(label, input, el(doc, "output", {id: id + "-out", for: id}, [readout]));
+      controls.append(el(doc, "div", {class: "ee-slider"}, [label, input, out]));
+      return {s, label, input, readout, out, tieText};
     });
     function show(i) {
-      const s = sliders[i], text = fmt(values[i]) + (s.unit ? " " + s.unit : "");
-      readouts[i].data = text;
-      inputs[i].setAttribute("aria-valuetext", text);
+      const {s, input, readout} = rows[i], v = state.values[s.name], text = engineering(v, s.unit);
+      readout.data = text;
+      input.setAttribute("aria-valuetext", text);
+      input.setAttribute("data-value", String(v));
     }
+    const extra = el(doc, "div", {class: "ee-row"});
+    let tieBox = null;
+    if (spec.tie) {
+      const [a, b] = spec.tie.map(n => rows.find(r => r.s.name === n));
+      tieBox = el(doc, "input", {type: "checkbox", id: uid + "-tie", "data-tie": spec.tie.join(",")});
+      tieBox.checked = true;
+      tieBox.addEventListener("change", () => { state.tied = tieBox.checked; showTie(); update(); });
+      extra.append(el(doc, "label", {for: uid + "-tie"}, [tieBox, ` tie ${a.s.symbol.join("")} = ${b.s.symbol.join("")} (equal in SI units)`]));
+    }
+    function showTie() {
+      if (!spec.tie) return;
+      const a = rows.find(r => r.s.name === spec.tie[0]), b = rows.find(r => r.s.name === spec.tie[1]);
+      a.tieText.data = state.tied ? " = " + b.s.symbol.join("") : "";
+      for (const node of [b.label, b.input, b.out]) node.hidden = state.tied;
+      if (state.tied) { state.values[b.s.name] = state.values[a.s.name]; show(rows.indexOf(b)); }
+    }
+    const spanInput = el(doc, "input", {type: "number", id: uid + "-span", min: 0, step: "any", placeholder: "auto", "data-span": ""});
+    spanInput.addEventListener("change", () => {
+      const v = Number(spanInput.value);
+      state.span = spanInput.value !== "" && v > 0 && Number.isFinite(v) ? v : null;
+      update();
+    });
     const resetButton = el(doc, "button", {type: "button"}, ["Reset"]);
     resetButton.addEventListener("click", reset);
+    extra.append(el(doc, "label", {for: uid + "-span"}, ["window [s] "]), spanInput, resetButton);
+    body.append(controls, extra);
 
-    const time = compile(spec).time, tf = spec.t_final;
-    const tScale = tf <= 5e-5 ? 1e6 : tf <= 0.05 ? 1e3 : 1;
-    const tUnit = {1: "s", 1e3: "ms", 1e6: "µs"}[tScale];
-    const svg = el(doc, "svg", {viewBox: `0 0 ${W} ${H}`, role: "img",
-      "aria-label": `Plot of ${out.name}${unit(out.unit)} against time t [${tUnit}]; key numbers below`},
-      [], SVG);
-    const x0 = BOX.left, x1 = W - BOX.right, y0 = H - BOX.bottom, y1 = BOX.top;
-    // The time axis, the frame and the labels never change; the y ticks are
-    // a pool of line + label pairs, updated in place when the range changes.
-    const yGrid = el(doc, "g", {}, [], SVG), frame = el(doc, "g", {}, [], SVG);
-    const tStep = niceStep(tf * tScale / 5);
-    const tDecimals = Math.max(0, -Math.floor(Math.log10(tStep) + 1e-9));
-    for (let v = 0, k = 0; v <= tf * tScale * (1 + 1e-9); v = (++k) * tStep) {
-      const x = x0 + v / (tf * tScale) * (x1 - x0);
-      frame.append(el(doc, "line", {class: "ee-grid", x1: x, x2: x, y1: y0, y2: y1}, [], SVG),
-        el(doc, "text", {x, y: y0 + 16, "text-anchor": "middle"}, [v.toFixed(tDecimals)], SVG));
+    // ------------------------------------------------------------ plots
+    const plotsDiv = el(doc, "div", {class: "ee-plots"});
+    const numbersList = el(doc, "ul", {class: "ee-numbers", "aria-live": "polite"});
+    const keysDiv = el(doc, "div", {class: "ee-keys", hidden: ""});
+    body.append(plotsDiv, numbersList, keysDiv);
+    let views = null;
+
+    function build() {
+      plotsDiv.textContent = "";
+      const stepsDiv = el(doc, "div", {class: "ee-steps"});
+      plotsDiv.append(stepsDiv);
+      const width = Math.max(280, element.clientWidth - 24 || 560);
+      const wide = width >= 600 && spec.views.includes("poles");
+      const W = Math.round(Math.min(720, wide ? width * 0.62 : width)), Wp = Math.round(Math.min(340, wide ? width * 0.34 : width));
+      views = {steps: [], pz: null, bode: null, W};
+      spec.plots.forEach((group, gi) => {
+        const H = Math.round(Math.min(300, Math.max(200, W * 0.5)));
+        const outs = group.map(n => spec.outputs.findIndex(o => o.name === n));
+        const wrap = el(doc, "div", {class: "ee-step"});
+        const legend = el(doc, "ul", {class: "ee-legend"});
+        const svg = el(doc, "svg", {viewBox: `0 0 ${W} ${H}`, role: "img", "aria-label":
+          `Plot of ${group.join(", ")}${unitText(spec.outputs[outs[0]].unit)} against time; key numbers below`}, [], SVG);
+        const frame = Frame(doc, svg, {x0: 58, x1: W - 12, y0: H - 38, y1: 8}, false);
+        const xLabel = doc.createTextNode(""), yUnit = doc.createTextNode("");
+        svg.append(el(doc, "text", {x: (58 + W - 12) / 2, y: H - 5, "text-anchor": "middle"}, [xLabel], SVG));
+        const yText = el(doc, "text", {transform: `translate(13 ${(H - 30) / 2}) rotate(-90)`, "text-anchor": "middle"}, [], SVG);
+        outs.forEach((o, j) => { if (j) yText.append(", "); yText.append(...symbolNodes(doc, spec.outputs[o].symbol, SVG)); });
+        yText.append(yUnit);
+        svg.append(yText);
+        const lines = [];
+        spec.curves.forEach((c, ci) => outs.forEach((o, j) => {
+          const cls = "ee-curve ee-c" + ((ci + j) % 4 + (j && spec.curves.length === 1 ? 0 : 0)) % 4;
+          const line = el(doc, "polyline", {class: cls, "data-curve": c.label, "data-output": spec.outputs[o].name}, [], SVG);
+          svg.append(line);
+          lines.push({line, ci, o, drawn: ""});
+          if (spec.curves.length > 1 || outs.length > 1) {
+            const sample = el(doc, "svg", {viewBox: "0 0 28 10", "aria-hidden": "true"}, [el(doc, "line", {class: cls, x1: 0, x2: 28, y1: 5, y2: 5}, [], SVG)], SVG);
+            const name = (spec.curves.length > 1 ? c.label : "") + (outs.length > 1 ? (spec.curves.length > 1 ? ": " : "") : "");
+            const item = el(doc, "li", {}, [sample, name]);
+            if (outs.length > 1) item.append(...symbolNodes(doc, spec.outputs[o].symbol));
+            legend.append(item);
+          }
+        }));
+        if (legend.children.length) wrap.append(legend);
+        wrap.append(svg);
+        stepsDiv.append(wrap);
+        views.steps.push({frame, lines, xLabel, yUnit, unit: spec.outputs[outs[0]].unit, scaleKey: ""});
+      });
+      if (spec.views.includes("poles")) {
+        const S = Wp, wrap = el(doc, "div", {class: "ee-pz"}), c = S / 2, R = S / 2 - 14;
+        const svg = el(doc, "svg", {viewBox: `0 0 ${S} ${S + 30}`, role: "img", "aria-label": "log-polar map of the poles (×) and zeros (○); values in the key numbers below"}, [], SVG);
+        const rings = el(doc, "path", {class: "ee-faint", d: ""}, [], SVG);
+        const labels = Array.from({length: 12}, () => el(doc, "text", {x: 0, y: 0, "font-size": "11px"}, [""], SVG));
+        const axes = el(doc, "path", {class: "ee-faint", d: `M${c - R - 6} ${c}H${c + R + 6}M${c} ${c - R - 6}V${c + R + 6}`}, [], SVG);
+        const poles = el(doc, "path", {class: "ee-pole", d: ""}, [], SVG), zeros = el(doc, "path", {class: "ee-zero", d: ""}, [], SVG);
+        svg.append(axes, rings, ...labels, poles, zeros,
+          el(doc, "text", {x: 2, y: S + 12}, ["poles × zeros ○, log-polar:"], SVG),
+          el(doc, "text", {x: 2, y: S + 26}, ["a ring a decade (rad/s), left = stable"], SVG));
+        wrap.append(svg);
+        plotsDiv.append(wrap);
+        views.pz = {rings, labels, poles, zeros, c, R, frame: null, d: ["", ""]};
+      }
+      if (spec.views.includes("bode")) {
+        const Wb = Math.round(Math.min(720, width)), H = 200, wrap = el(doc, "div", {class: "ee-bode"});
+        const half = width >= 600, Hb = half ? H : 2 * H;
+        const svg = el(doc, "svg", {viewBox: `0 0 ${Wb} ${Hb + (half ? 0 : 0)}`, role: "img", "aria-label": "Bode plot: magnitude and phase of the first output over the main input"}, [], SVG);
+        const boxes = half ? [{x0: 52, x1: Wb / 2 - 10, y0: H - 38, y1: 8}, {x0: Wb / 2 + 48, x1: Wb - 10, y0: H - 38, y1: 8}]
+          : [{x0: 52, x1: Wb - 10, y0: H - 38, y1: 8}, {x0: 52, x1: Wb - 10, y0: 2 * H - 38, y1: H + 8}];
+        const frames = boxes.map(b => Frame(doc, svg, b, true));
+        const curves = frames.map(() => el(doc, "polyline", {class: "ee-curve ee-c0"}, [], SVG));
+        boxes.forEach((b, k) => svg.append(curves[k],
+          el(doc, "text", {x: (b.x0 + b.x1) / 2, y: b.y0 + 32, "text-anchor": "middle"}, ["ω [rad/s]"], SVG),
+          el(doc, "text", {transform: `translate(12 ${(b.y0 + b.y1) / 2}) rotate(-90)`, "text-anchor": "middle", x: 0, y: 0}, [k ? "phase [°]" : "|G(jω)| [dB]"], SVG)));
+        if (half) curves.forEach(() => 0);
+        svg.querySelectorAll("text[transform]")[1] && svg.querySelectorAll("text[transform]")[1].setAttribute("transform", `translate(${boxes[1].x0 - 38} ${(boxes[1].y0 + boxes[1].y1) / 2}) rotate(-90)`);
+        wrap.append(svg);
+        plotsDiv.append(wrap);
+        views.bode = {frames, curves};
+      }
+      // key numbers: a sentence list, and machine-readable data elements
+      numbersList.textContent = "";
+      keysDiv.textContent = "";
+      views.items = [];
+      spec.curves.forEach((c, ci) => spec.outputs.forEach((o, oi) => {
+        const head = doc.createTextNode(""), main = doc.createTextNode(""), rest = doc.createTextNode("");
+        const li = el(doc, "li", {}, [head, main, el(doc, "small", {}, [rest])]);
+        const who = [];
+        if (spec.curves.length > 1) who.push(c.label);
+        if (spec.outputs.length > 1) who.push(o.symbol.join(""));
+        head.data = who.length ? who.join(", ") + ": " : "";
+        numbersList.append(li);
+        const data = {};
+        for (const key of KEYS) {
+          const d = el(doc, "data", {"data-key": key, "data-value": "", value: "", "data-curve": c.label, "data-output": o.name});
+          keysDiv.append(d);
+          data[key] = d;
+        }
+        views.items.push({ci, oi, main, rest, data, text: ""});
+      }));
     }
-    const yUnit = doc.createTextNode("");
-    frame.append(el(doc, "rect", {class: "ee-axis", x: x0, y: y1, width: x1 - x0, height: y0 - y1}, [], SVG),
-      el(doc, "text", {x: (x0 + x1) / 2, y: H - 6, "text-anchor": "middle"}, [`time t [${tUnit}]`], SVG),
-      el(doc, "text", {transform: `translate(14 ${(y0 + y1) / 2}) rotate(-90)`, "text-anchor": "middle"},
-        symbolNodes(doc, out.symbol, SVG).concat([yUnit]), SVG));
-    const legend = el(doc, "g", {}, [], SVG);
-    svg.append(yGrid, frame, legend);
-    let legendX = BOX.left;
-    const lines = spec.curves.map((c, i) => {
-      const cls = "ee-curve ee-c" + (i % 4);
-      legend.append(el(doc, "line", {class: cls, x1: legendX, x2: legendX + 24, y1: 12, y2: 12}, [], SVG),
-        el(doc, "text", {x: legendX + 30, y: 16}, [c.label], SVG));
-      legendX += 48 + 7 * c.label.length;
-      return el(doc, "polyline", {class: cls}, [], SVG);
-    });
-    svg.append.apply(svg, lines);
-    const text = el(doc, "ul", {class: "ee-metrics", "aria-live": "polite"});
-    const items = spec.curves.map(() => {
-      const item = doc.createTextNode("");
-      text.append(el(doc, "li", {}, [item]));
-      return item;
-    });
-    body.append(controls, resetButton, svg, text);
 
+    function keyValue(v) {
+      if (v === null || v === undefined) return "";
+      if (Array.isArray(v)) return JSON.stringify(v);
+      return String(v);
+    }
+
+    let result = null;
+
+    function update() {
+      const values = Object.assign({tied: state.tied}, state.values);
+      result = evaluate(spec, values, state.span);
+      const {time, y, numbers, t_final: tf} = result;
+      const tScale = tf <= 5e-5 ? 1e6 : tf <= 0.05 ? 1e3 : 1, tUnit = {1: "s", 1e3: "ms", 1e6: "µs"}[tScale];
+      for (const v of views.steps) {
+        v.frame.setX(0, tf, tScale);
+        const label = `time t [${tUnit}]`;
+        if (v.xLabel.data !== label) v.xLabel.data = label;
+        const lim = yLimits(v.lines.map(l => y[l.ci][l.o]));
+        const sc = axisScale(Math.max(Math.abs(lim.lo), Math.abs(lim.hi)), v.unit);
+        v.frame.setY(lim, sc.factor);
+        const u = sc.unit ? " [" + sc.unit + "]" : "";
+        if (v.yUnit.data !== u) v.yUnit.data = u;
+        for (const l of v.lines) {
+          const pts = v.frame.points(time, y[l.ci][l.o]);
+          if (pts !== l.drawn) l.line.setAttribute("points", l.drawn = pts);
+        }
+      }
+      const first = numbers[0][0];
+      if (views.pz) {
+        const pz = views.pz, frame = logPolarFrame(first.poles.concat(first.zeros));
+        if (!pz.frame || pz.frame[0] !== frame[0] || pz.frame[1] !== frame[1]) {
+          pz.frame = frame;
+          let d = "";
+          const k0 = frame[0], k1 = frame[1];
+          pz.labels.forEach((t, k) => {
+            const ring = k0 + k, r = (INNER + (1 - INNER) * (ring - k0) / (k1 - k0)) * pz.R;
+            if (ring <= k1) {
+              d += `M${pz.c + r} ${pz.c}A${r} ${r} 0 1 0 ${pz.c - r} ${pz.c}A${r} ${r} 0 1 0 ${pz.c + r} ${pz.c}`;
+              t.setAttribute("x", (pz.c + 0.71 * r + 2).toFixed(1));
+              t.setAttribute("y", (pz.c - 0.71 * r - 2).toFixed(1));
+              t.textContent = "10" + superscript(ring);
+            } else if (t.textContent) t.textContent = "";
+          });
+          pz.rings.setAttribute("d", d);
+        }
+        const at = p => logPolar(p, pz.frame).map((v, k) => pz.c + (k ? -v : v) * pz.R);
+        let dp = "", dz = "";
+        for (const p of first.poles) { const [x, yy] = at(p); dp += `M${(x - 5).toFixed(1)} ${(yy - 5).toFixed(1)}l10 10m0 -10l-10 10`; }
+        for (const p of first.zeros) { const [x, yy] = at(p); dz += `M${(x + 5).toFixed(1)} ${yy.toFixed(1)}a5 5 0 1 0 -10 0a5 5 0 1 0 10 0`; }
+        if (pz.d[0] !== dp) pz.poles.setAttribute("d", pz.d[0] = dp);
+        if (pz.d[1] !== dz) pz.zeros.setAttribute("d", pz.d[1] = dz);
+      }
+      if (views.bode) {
+        const g = result.systems[0][0][0].tf, w = bodeFrequencies(first.poles.concat(first.zeros)), {mag, phase} = bode(g, w);
+        [mag, phase].forEach((data, k) => {
+          const f = views.bode.frames[k], unit = k ? 45 : 20;
+          let lo = Infinity, hi = -Infinity;
+          for (const v of data) if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+          if (!(hi >= lo)) { lo = -1; hi = 1; }
+          lo = Math.floor(lo / unit - 0.05) * unit; hi = Math.ceil(hi / unit + 0.05) * unit;
+          const step = Math.max(unit, niceStep((hi - lo) / 5 / unit) * unit);
+          lo = Math.floor(lo / step + 1e-9) * step; hi = Math.ceil(hi / step - 1e-9) * step;
+          f.setX(w[0], w[w.length - 1], 1);
+          f.setY({lo, hi, step}, 1);
+          const pts = f.points(w, data);
+          if (views.bode.curves[k].getAttribute("points") !== pts) views.bode.curves[k].setAttribute("points", pts);
+        });
+      }
+      const inputUnit = spec.inputs[0].unit;
+      for (const item of views.items) {
+        const n = numbers[item.ci][item.oi], words = sentences(n, spec.outputs[item.oi].unit, inputUnit);
+        const main = words[0], rest = words.slice(1).join("; ");
+        if (item.main.data !== main) item.main.data = main;
+        if (item.rest.data !== rest) item.rest.data = rest;
+        for (const key of KEYS) {
+          const v = keyValue(key === "poles" || key === "zeros" ? n[key].map(p => [p[0], p[1]]) : n[key]);
+          const d = item.data[key];
+          if (d.getAttribute("data-value") !== v) { d.setAttribute("data-value", v); d.setAttribute("value", v); }
+        }
+      }
+    }
+
+    function reset() {
+      rows.forEach((r, i) => {
+        state.values[r.s.name] = r.s.default;
+        r.input.value = toPosition(r.s, r.s.default);
+        show(i);
+      });
+      state.tied = !!spec.tie;
+      if (tieBox) tieBox.checked = true;
+      state.span = null;
+      spanInput.value = "";
+      showTie();
+      update();
+    }
+
+    function set(values) {
+      for (const name in values) {
+        if (name === "tied") { state.tied = !!values.tied; if (tieBox) tieBox.checked = state.tied; continue; }
+        if (name === "span") { state.span = values.span || null; spanInput.value = state.span ? String(state.span) : ""; continue; }
+        const i = rows.findIndex(r => r.s.name === name);
+        if (i < 0) throw new Error("unknown slider " + name);
+        state.values[name] = Number(values[name]);
+        rows[i].input.value = toPosition(rows[i].s, state.values[name]);
+        show(i);
+      }
+      showTie();
+      update();
+    }
+
+    build();
+    reset();
     // Size containment makes the box a relayout boundary: a slider move then
-    // lays out the explorer alone, not the whole page (on a book page that
-    // was most of the layout time).  The box's height follows its content
-    // through a ResizeObserver, whose callback runs before the frame is
-    // painted, so the page never shows a stale height.
+    // lays out the explorer alone, not the whole page.  The box's height
+    // follows its content through a ResizeObserver (run before paint); a
+    // width change of over 15 % rebuilds the plots at the new size, so that
+    // their text stays 12 px on screen.
     if (typeof ResizeObserver === "function") {
       new ResizeObserver(entries => {
         box.style.height = entries[entries.length - 1].contentRect.height + "px";
         box.classList.add("ee-sized");
       }).observe(body);
+      let lastWidth = element.clientWidth;
+      new ResizeObserver(() => {
+        const w = element.clientWidth;
+        if (w && Math.abs(w - lastWidth) > 0.15 * lastWidth) { lastWidth = w; build(); update(); }
+      }).observe(element);
     }
-
-    // x text of every sample ("x," with one decimal), as the time grid is fixed
-    const sx = (x1 - x0) / tf, xText = Array.from(time, (t, k) =>
-      (k ? " " : "") + Math.round((x0 + t * sx) * 10) / 10 + ",");
-    const rows = new Float64Array(time.length);  // y of the samples, in tenths
-    const drawn = [];  // the points of each curve
-    const yTicks = [];  // {line, label, text, y}: a grid line and its label
-    let axis = null;  // the y range shown: {lo, hi, step}
-
-    function yAxis(ys) {
-      // Keep the range while all the data lie in it and fill at least 40 %
-      // of it, so that small moves redraw the curve only.
-      let lo = 0, hi = 0;
-      for (const y of ys) for (const v of y) if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
-      if (axis && lo >= axis.lo && hi <= axis.hi && hi - lo >= 0.4 * (axis.hi - axis.lo)) return axis;
-      if (hi - lo === 0) { hi = 1; lo = -1; }
-      const step = niceStep((hi - lo) / 5);
-      return {lo: Math.floor(lo / step + 1e-9) * step, hi: Math.ceil(hi / step - 1e-9) * step, step};
-    }
-
-    // Enough for any range of yAxis (at most 10 ticks).  Unused ticks are
-    // emptied, not removed (inserting or removing nodes makes the browser
-    // recheck the page's :has() rules; the book theme has some) nor hidden
-    // by a presentation attribute (that restyles them): a zero-length line
-    // and an empty label at y = 0, the same whatever came before.
-    const MAX_TICKS = 11;
-
-    function setTick(k, y, label) {
-      let tick = yTicks[k];
-      if (!tick) {
-        const text = doc.createTextNode("");
-        tick = {line: el(doc, "line", {class: "ee-grid", x1: x0, x2: x0, y1: 0, y2: 0}, [], SVG),
-          label: el(doc, "text", {x: x0 - 6, y: 0, "text-anchor": "end"}, [text], SVG),
-          text, y: 0, shown: false};
-        yTicks.push(tick);
-        yGrid.append(tick.line, tick.label);
-      }
-      const shown = label !== "";
-      if (tick.shown !== shown) {
-        tick.shown = shown;
-        tick.line.setAttribute("x2", shown ? x1 : x0);
-      }
-      if (tick.y !== y) {  // attributes are only written when they change
-        tick.y = y;
-        tick.line.setAttribute("y1", y);
-        tick.line.setAttribute("y2", y);
-        tick.label.setAttribute("y", shown ? y + 4 : 0);
-      }
-      if (tick.text.data !== label) tick.text.data = label;
-    }
-
-    function drawYAxis({lo, hi, step}) {
-      const big = Math.max(Math.abs(lo), Math.abs(hi));
-      const exp = big < 1e-2 || big >= 1e4 ? 3 * Math.floor(Math.log10(big) / 3) : 0;
-      const yDecimals = Math.max(0, -Math.floor(Math.log10(step / Math.pow(10, exp)) + 1e-9));
-      let k = 0;
-      for (let v = lo; v <= hi + step / 2; v = lo + (++k) * step) {
-        setTick(k, y0 - (v - lo) / (hi - lo) * (y0 - y1),
-          (v / Math.pow(10, exp)).toFixed(yDecimals).replace(/^-(0\.?0*)$/, "$1"));
-      }
-      for (; k < Math.max(MAX_TICKS, yTicks.length); k++) setTick(k, 0, "");  // hidden, in a fixed state
-      const text = " [" + (exp ? "×10" + superscript(exp) + (out.unit ? " " : "") : "") + out.unit + "]";
-      if (yUnit.data !== text) yUnit.data = text;
-    }
-
-    function update() {
-      const {params, amplitude} = current();
-      const ys = spec.curves.map((c, i) => response(spec, params, amplitude, i));
-      const next = yAxis(ys);
-      if (next !== axis) {
-        if (!axis || next.lo !== axis.lo || next.hi !== axis.hi || next.step !== axis.step) drawYAxis(next);
-        axis = next;
-      }
-      const {lo, hi} = axis, sy = (y0 - y1) / (hi - lo), yText = tenths(), last = time.length - 1;
-      const point = k => xText[k] + (yText[rows[k]] || String(rows[k] / 10));
-      ys.forEach((y, i) => {
-        for (let k = 0; k <= last; k++) {
-          const v = Number.isFinite(y[k]) ? Math.min(hi, Math.max(lo, y[k])) : lo;
-          rows[k] = Math.round((y0 - (v - lo) * sy) * 10);
-        }
-        // The inner points of a horizontal run draw nothing: left out.
-        let points = point(0);
-        for (let k = 1; k < last; k++) {
-          if (rows[k] !== rows[k - 1] || rows[k] !== rows[k + 1]) points += point(k);
-        }
-        points += point(last);
-        if (points !== drawn[i]) lines[i].setAttribute("points", drawn[i] = points);
-        const m = metrics(time, y), u = out.unit ? " " + out.unit : "";
-        const s = spec.curves[i].label + ": " + (!Number.isFinite(m.final)
-          ? "no result (the numbers overflowed or the integration did not finish)"
-          : m.settled
-          ? `steady state ${fmt(m.final)}${u}, rise time ${fmt(m.rise_time)} s, ` +
-            `settling time (2 %) ${fmt(m.settling_time)} s, overshoot ${fmt(m.overshoot)} %`
-          : `not settled within t_final (integrating or undamped): ` +
-            `t_final = ${fmt(tf)} s, last sample ${fmt(m.final)}${u}, peak ${fmt(m.peak)}${u}`);
-        if (items[i].data !== s) items[i].data = s;
-      });
-    }
-
-    function reset() {
-      sliders.forEach((s, i) => {
-        values[i] = s.default;
-        inputs[i].value = toPosition(s, s.default);
-        show(i);
-      });
-      axis = null;  // the initial range, whatever the moves before
-      update();
-    }
-
-    function current() {
-      const params = {};
-      spec.parameters.forEach((s, i) => { params[s.name] = values[i]; });
-      return {params, amplitude: values[nParams]};
-    }
-
-    reset();
-    return {update, reset, values: current};
+    return {update, reset, set, values: () => Object.assign({tied: state.tied, span: state.span}, state.values), result: () => result};
   }
 
-  const api = {mount, stepResponse, metrics, expm, toValue, toPosition};
+  const api = {mount, evaluate, keyNumbers, roots, expm, toValue, toPosition, engineering, plain,
+    sentences, timeWindow, niceCeil, logPolarFrame, logPolar, bode, bodeFrequencies};
   if (typeof module === "object" && module.exports) module.exports = api;
   if (typeof window !== "undefined") window.ee3002Explorer = api;
 })();

@@ -21,12 +21,30 @@ def runtime_source():
     -------
     str
         Plain ES2017 source; defines ``window.ee3002Explorer`` in a page
-        and ``module.exports`` under node.
+        and ``module.exports`` under node.  Whole-line comments and
+        indentation are left out (the page needs neither; the file keeps
+        them for its readers).
     """
-    source = (_HERE / "explorer.js").read_text(encoding="utf-8")
+    source = _compact((_HERE / "explorer.js").read_text(encoding="utf-8"))
     if "</script" in source.lower() or "<!--" in source:
         raise ValueError("explorer.js must not contain '</script' or '<!--'")
     return source
+
+
+def _compact(source):
+    """`source` without whole-line comments, indentation or blank lines.
+
+    Only lines that are comments from their first character are dropped
+    (``//`` lines, and ``/* ... */`` blocks whose every line starts with
+    ``/*``, ``*`` or ``*/``), so code and strings are untouched.
+    """
+    lines = []
+    for line in source.splitlines():
+        text = line.strip()
+        if not text or text.startswith(("//", "/*", "* ", "*/")) or text == "*":
+            continue
+        lines.append(text)
+    return "\n".join(lines) + "\n"
 
 
 def _json_for_script(data):

@@ -6,16 +6,19 @@ JavaScript source printed by sympy's :class:`JavascriptCodePrinter` from the
 same symbolic state space that python simulates.  The runtime
 (``explorer.js``) evaluates that source in the browser.
 
-Linear curves carry ``A, B, C, D`` restricted to one input column and one
-output row.  Parameters allowed to be zero change the structure when they are
-zero (``La = 0`` drops the armature current state), so there is one code
-variant per set of zero parameters whose form differs; ``select`` maps each
-set (its names joined by ``","`` in declaration order) to a variant.
+The spec is the UI-neutral description of
+:func:`ee3002.explorer_description.describe` plus numerics.  Linear curves
+carry ``A``, ``B`` (every input's column), ``C`` and ``D`` (the shown
+outputs' rows); the key numbers need each shown output's transfer function
+from every input (``tf``: numerator and denominator coefficients).
+Parameters allowed to be zero change the structure when they are zero
+(``La = 0`` drops the armature current state), so there is one code variant
+per set of zero parameters whose form differs; ``select`` maps each set (its
+names joined by ``","`` in declaration order) to a variant.
 """
 
 from __future__ import annotations
 
-import html
 import itertools
 import json
 import math
@@ -23,9 +26,7 @@ import math
 import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
 
-from ee3002.explorer import controls, split_curve
-from ee3002.printing import html_symbol, symbol_parts
-from ee3002.system import N_TIMEPTS
+from ee3002.explorer_description import describe
 
 __all__ = ["explorer_spec"]
 
@@ -44,52 +45,36 @@ class _Printer(JavascriptCodePrinter):
     _print_Dummy = _print_Symbol
 
 
-def _html_label(symbol, unit):
-    text = html_symbol(symbol)
-    return f"{text} [{html.escape(unit)}]" if unit else text
-
-
-def _signal(model, name):
-    sig = model.signals[name]
-    return {"name": name, "unit": sig.unit, "description": sig.description,
-            "symbol": list(symbol_parts(sig.symbol)), "label": _html_label(sig.symbol, sig.unit)}
-
-
-def _slider(control):
-    """A slider of :func:`ee3002.explorer.controls` as the runtime reads it."""
-    keys = ("name", "unit", "description", "default", "min", "max", "scale", "min_positive")
-    slider = {k: control[k] for k in keys}
-    slider["symbol"] = list(control["symbol"])
-    slider["label"] = (f"{control['html']} [{html.escape(control['unit'])}]"
-                       if control["unit"] else control["html"])
-    return slider
-
-
-def _restricted(model, zeros, o, i):
-    form = model._state_space_form(frozenset(zeros))
-    n = form.A.shape[0]
-    return (form.A, form.B[:, i] if n else sp.zeros(0, 1),
-            form.C[o, :] if n else sp.zeros(1, 0), form.D[o, i])
+def _restricted(model, zeros, rows):
+    form = model.symbolic_state_space(zeros)
+    n, m = form.A.shape[0], len(model.inputs)
+    return (form.A, form.B if n else sp.zeros(0, m),
+            form.C.extract(rows, list(range(n))) if n else sp.zeros(len(rows), 0),
+            form.D.extract(rows, list(range(m))))
 
 
 def _same(mats, other, zero_rules):
-    if any(a.shape != b.shape for a, b in zip(mats[:3], other[:3])):
+    if any(a.shape != b.shape for a, b in zip(mats, other)):
         return False
-    pairs = [(a, b) for ma, mb in zip(mats[:3], other[:3]) for a, b in zip(ma, mb)]
-    pairs.append((mats[3], other[3]))
+    pairs = [(a, b) for ma, mb in zip(mats, other) for a, b in zip(ma, mb)]
     return all(sp.simplify(sp.sympify(b).subs(zero_rules) - a) == 0 for a, b in pairs)
 
 
-def _linear_numerics(model, output, input):
-    """Code variants for ``A, B, C, D`` of one output row and input column."""
-    o, i = model.outputs.index(output), model.inputs.index(input)
+def _matrix_js(js, m):
+    return "[" + ", ".join("[" + ", ".join(js(m[r, c]) for c in range(m.shape[1])) + "]"
+                           for r in range(m.shape[0])) + "]"
+
+
+def _linear_numerics(model, outputs):
+    """Code variants for ``A``, ``B`` (all inputs), ``C``, ``D`` (the shown outputs)."""
+    rows = [model.outputs.index(o) for o in outputs]
     printer = _Printer({p.symbol: f"p[{json.dumps(name)}]" for name, p in model.parameters.items()})
     js = printer.doprint
     allow_zero = [n for n, p in model.parameters.items() if p.allow_zero]
     variants, select = [], {}
     for r in range(len(allow_zero) + 1):
         for zeros in itertools.combinations(allow_zero, r):
-            mats = _restricted(model, zeros, o, i)
+            mats = _restricted(model, zeros, rows)
             for k, var in enumerate(variants):
                 if set(var["zeros"]) <= set(zeros):
                     rules = {model.parameters[n].symbol: 0 for n in zeros}
@@ -99,16 +84,37 @@ def _linear_numerics(model, output, input):
             else:
                 a, b, c, d = mats
                 n = a.shape[0]
-                rows = ", ".join("[" + ", ".join(js(a[r_, c_]) for c_ in range(n)) + "]"
-                                 for r_ in range(n))
-                code = (f"return [[{rows}], [{', '.join(js(v) for v in b)}], "
-                        f"[{', '.join(js(v) for v in c)}], {js(d)}];")
+                code = (f"return [{_matrix_js(js, a)}, {_matrix_js(js, b)}, "
+                        f"{_matrix_js(js, c)}, {_matrix_js(js, d)}];")
                 select[",".join(zeros)] = len(variants)
                 variants.append({"zeros": list(zeros), "n_states": n, "code": code,
                                  "_mats": mats})
     for var in variants:
         del var["_mats"]
     return {"allow_zero": allow_zero, "variants": variants, "select": select}
+
+
+def _tf_numerics(model, outputs):
+    """Code, per set of zero parameters, for every shown output's transfer
+    functions from every input: ``[[[num], [den]] per input] per output``,
+    the coefficients :meth:`ee3002.system.Model.tf` evaluates (before it
+    makes the denominator monic)."""
+    js = _Printer({p.symbol: f"p[{json.dumps(name)}]"
+                   for name, p in model.parameters.items()}).doprint
+    allow_zero = [n for n, p in model.parameters.items() if p.allow_zero]
+    code = {}
+    for r in range(len(allow_zero) + 1):
+        for zeros in itertools.combinations(allow_zero, r):
+            per_output = []
+            for o in outputs:
+                per_input = []
+                for i in model.inputs:
+                    num, den = model.transfer_function_coefficients(o, i, frozenset(zeros))
+                    per_input.append("[[" + ", ".join(js(v) for v in num) + "], ["
+                                     + ", ".join(js(v) for v in den) + "]]")
+                per_output.append("[" + ", ".join(per_input) + "]")
+            code[",".join(zeros)] = "return [" + ", ".join(per_output) + "];"
+    return {"allow_zero": allow_zero, "code": code}
 
 
 def _split_constants(exprs, states):
@@ -147,7 +153,7 @@ def _split_constants(exprs, states):
     return rewritten, {c: e for e, c in constants.items()}
 
 
-def _nonlinear_numerics(model, output, input):
+def _nonlinear_numerics(model, outputs, input):
     """Code for ``x' = f(x, u, p)``, ``y = g(x, u, p)`` and the starting point.
 
     ``constants`` is the body of ``function (u, p)`` returning the array
@@ -171,7 +177,7 @@ def _nonlinear_numerics(model, output, input):
     rhs, constants = _split_constants(list(form.rhs), form.states)
     js_rhs = _Printer({**names, **{c: f"c[{k}]" for k, c in enumerate(constants)}}).doprint
     op = model.linear.operating_point
-    signal_names = model._names
+    signal_names = model.signal_names
     x0 = [op.get(signal_names.get(sig, ""), 0) for sig in form.state_signals]
     u0 = [op.get(n, 0) for n in model.inputs]
     a, b, e3, e5 = dop853_tableau()
@@ -183,87 +189,71 @@ def _nonlinear_numerics(model, output, input):
         "input_index": model.inputs.index(input),
         "constants": "return [" + ", ".join(js(e) for e in constants.values()) + "];",
         "rhs": "\n".join(f"out[o + {k}] = {js_rhs(e)};" for k, e in enumerate(rhs)),
-        "output": f"return {js(form.outputs[model.outputs.index(output)])};",
+        "outputs": "return [" + ", ".join(js(form.outputs[model.outputs.index(o)])
+                                          for o in outputs) + "];",
         "initial": "return [[" + ", ".join(js(sp.sympify(v)) for v in x0) + "], ["
                    + ", ".join(js(sp.sympify(v)) for v in u0) + "]];",
     }
 
 
-def explorer_spec(model, output=None, input=None, curves=None, t_final=None, amplitude=None):
+def explorer_spec(model, outputs=None, curves=None, t_final=None, steps=None, views=None,
+                  rails=None, tie=None, output=None, amplitude=None, description=None):
     """Describe a step-response explorer for the in-page JavaScript runtime.
 
     Parameters
     ----------
     model : ee3002.system.Model
         The lecture model.
-    output, input : str, optional
-        Signal names; default to the model's main output and input.
-    curves : dict, optional
-        ``{label: overrides}``, one plotted curve each.  ``overrides`` maps
-        parameter names to values (in their units) that replace the slider
-        values for that curve, e.g. ``{"La": 0.0}``; the key ``"linear"``
-        set to ``False`` integrates the nonlinear equations (nonlinear
-        models only; linear models ignore it).  Default
-        ``{"step response": {}}``.
-    t_final : float, optional
-        Duration [s]; default ``model.t_final``.
+    outputs, curves, t_final, steps, views, rails, tie
+        As for :func:`ee3002.explorer_description.describe`.
+    output : str, optional
+        One output (as ``outputs=output``).
     amplitude : float, optional
-        Default step size, in the input's unit; default
-        ``model.step_amplitude``.  The sliders are those of
-        :func:`ee3002.explorer.controls`.
+        The main input's default step (as ``steps={main: amplitude}``).
+    description : dict, optional
+        A description already made (the other arguments are then ignored).
 
     Returns
     -------
     dict
-        JSON-serialisable: ``model``, ``title``, ``output`` and ``input``
-        (name, unit, description, HTML ``label``, ``symbol`` parts),
-        ``t_final`` [s], ``n_points`` (uniform from 0 to ``t_final``),
-        ``amplitude`` and ``parameters`` (sliders: name, HTML label with
-        unit, unit, default, min, max, ``scale`` and ``min_positive``), ``curves`` (label,
-        ``linear``, overrides), ``linear`` (JavaScript code variants) and
-        ``nonlinear`` (JavaScript code, or ``None`` for a linear model).
+        The description (``model``, ``title``, ``outputs``, ``inputs``,
+        ``plots``, ``sliders``, ``curves``, ``views``, ``rails``, ``tie``,
+        ``t_final``, ``model_t_final``, ``n_points``) plus ``version``,
+        ``linear`` (JavaScript code variants of ``A, B, C, D``), ``tf``
+        (code of the transfer functions' coefficients) and ``nonlinear``
+        (JavaScript code, or ``None`` when every curve is linear).
 
     Raises
     ------
     ValueError
-        For an unknown signal or parameter, a non-physical override, or a
-        non-positive `t_final`.
+        For an unknown signal, parameter, input or view, a non-physical
+        override, or a non-positive `t_final`.
 
     Examples
     --------
     >>> import ee3002
     >>> spec = explorer_spec(ee3002.model("dc_motor"), curves={"La": {}, "La = 0": {"La": 0.0}})
-    >>> [p["label"] for p in spec["parameters"]][:2]
-    ['J<sub>m</sub> [kg·m²]', 'b [N·m·s/rad]']
+    >>> [s["html"] for s in spec["sliders"]][:2]
+    ['J<sub>m</sub>', 'b']
     >>> sorted(spec["linear"]["select"].items())
     [('', 0), ('La', 1), ('b', 0), ('b,La', 1)]
     """
-    output = model._check_signal(output, "output")
-    input = model._check_signal(input, "input")
-    t_final = float(model.default_timepts(t_final)[-1])
-    amplitude = float(model.step_amplitude if amplitude is None else amplitude)
-    if not math.isfinite(amplitude):
-        raise ValueError(f"amplitude = {amplitude!r} must be finite")
-    curves = {"step response": {}} if curves is None else curves
-    curve_list = []
-    for label, overrides in curves.items():
-        linear, changed = split_curve(overrides)
-        values = model.values(**changed)  # validates names and values
-        curve_list.append({"label": str(label), "linear": linear or model.is_linear,
-                           "overrides": {n: values[n] for n in changed}})
-    sliders = [_slider(c) for c in controls(model, amplitude)]
+    if description is None:
+        if output is not None and outputs is None:
+            outputs = output
+        if amplitude is not None:
+            amplitude = float(amplitude)
+            if not math.isfinite(amplitude):
+                raise ValueError(f"amplitude = {amplitude!r} must be finite")
+            steps = {model.inputs[0]: amplitude, **(steps or {})}
+        description = describe(model, outputs=outputs, curves=curves, t_final=t_final,
+                               steps=steps, views=views, rails=rails, tie=tie)
+    names = [o["name"] for o in description["outputs"]]
+    linear = all(c["linear"] for c in description["curves"])
     return {
-        "version": 3,  # 2: nonlinear "constants", "rhs" into an array; 3: its "tableau"
-        "model": model.name,
-        "title": model.title,
-        "output": _signal(model, output),
-        "input": _signal(model, input),
-        "t_final": t_final,
-        "n_points": N_TIMEPTS,
-        "amplitude": sliders[-1],
-        "parameters": sliders[:-1],
-        "curves": curve_list,
-        "linear": _linear_numerics(model, output, input),
-        "nonlinear": None if all(c["linear"] for c in curve_list)
-        else _nonlinear_numerics(model, output, input),
+        **description,
+        "version": 4,  # 4: every input and several outputs, tf, views, the window
+        "linear": _linear_numerics(model, names),
+        "tf": _tf_numerics(model, names),
+        "nonlinear": None if linear else _nonlinear_numerics(model, names, model.inputs[0]),
     }
