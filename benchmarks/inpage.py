@@ -80,7 +80,9 @@ def run(site=None, log=print, moves=MOVES):
             for index, element_id in enumerate(ids):
                 spec = specs[index] or {}
                 model = spec.get("model") or re.sub(r"^ee3002-|-[0-9a-f]{12}.*$", "", element_id)
-                output = (spec.get("output") or {}).get("name", "?")
+                output = ", ".join(o["name"] for o in spec.get("outputs") or []) or "?"
+                views = [v for v in spec.get("views") or [] if v != "step"]
+                output += f" [+ {', '.join(views)}]" if views else ""
                 curves = len(spec.get("curves") or [None])
                 times = [t / 1e3 for t in page.evaluate(
                     _MOVE_SCRIPT, {"index": index, "moves": moves, "warmup": WARMUP})]

@@ -5,10 +5,12 @@ the notebook's curves) takes a series of slider moves, cycling through the
 sliders with positions spread over each range.  Each move is measured three
 ways, side by side in the same loop:
 
-(a) compute: ``Explorer.responses()`` at the new values (every curve);
+(a) compute: ``Explorer.responses()`` at the new values (every curve, key
+    numbers included);
 (b) compute + redraw: setting the slider's value, which runs
     ``Explorer.update``: responses, key numbers, the figure redrawn into the
-    ``Image`` widget's PNG;
+    ``Image`` widget's PNG; with the step view (and poles map) and, as a
+    separate explorer, with every view (step, poles, Bode);
 (c) naive: what a notebook does without ee3002's machinery: ``.subs`` of the
     values into ``model.transfer_function()``, ``sp.fraction``/``Poly`` to
     ``control.tf``, ``control.step_response``, and a new pyplot figure saved
@@ -27,6 +29,7 @@ from common import Row, median, ms, quantile
 
 COMPUTE_GOAL = 5e-3
 REDRAW_GOAL = 30e-3
+ALL_VIEWS_GOAL = 50e-3
 SPEEDUP_GOAL = 5.0
 MOVES = 40
 WARMUP = 4
@@ -47,7 +50,8 @@ def slider_value(slider, fraction):
 def moves(explorer, count):
     """``[(slider, value)]``: cycle through the sliders, positions spread by
     the golden ratio so that every part of each range is visited."""
-    names = list(explorer.sliders)
+    model = explorer.model  # parameters and the main input's step (as the naive way)
+    names = [n for n in explorer.sliders if n in model.parameters or n == model.inputs[0]]
     result = []
     for k in range(count):
         slider = explorer.sliders[names[k % len(names)]]
@@ -78,27 +82,28 @@ def naive_move(model, explorer):
     from matplotlib import pyplot as plt
 
     start = time.perf_counter()
-    values = explorer.values()
-    amplitude = explorer.sliders["amplitude"].value
-    g = model.transfer_function(explorer.output, explorer.input)
+    values = {n: v for n, v in explorer.values.items() if n in model.parameters}
+    amplitude = explorer.values[model.inputs[0]]
+    timepts = explorer.result["time"]
+    g = model.transfer_function(explorer.output, model.inputs[0])
     s = sp.Symbol("s")
     ys = []
     for overrides in explorer.curves.values():
         p = {**values, **{k: v for k, v in overrides.items() if k != "linear"}}
         subs = {model.parameters[n].symbol: v for n, v in p.items()}
         if overrides.get("linear", True) is False:
-            ys.append(_naive_nonlinear(model, subs, amplitude, explorer.timepts,
+            ys.append(_naive_nonlinear(model, subs, amplitude, timepts,
                                        explorer.output))
             continue
         num, den = sp.fraction(sp.together(g.subs(subs)))
         system = control.tf([float(c) for c in sp.Poly(num, s).all_coeffs()],
                             [float(c) for c in sp.Poly(den, s).all_coeffs()])
-        response = control.step_response(system, T=explorer.timepts)
+        response = control.step_response(system, T=timepts)
         ys.append(amplitude * np.asarray(response.outputs, dtype=float))
     computed = time.perf_counter()
     figure = plt.figure(figsize=(7.0, 3.6), dpi=96)
     for label, y in zip(explorer.curves, ys):
-        plt.plot(explorer.timepts, y, label=label)
+        plt.plot(timepts, y, label=label)
     out = model.signals[explorer.output]
     plt.xlabel("time t [s]")
     plt.ylabel(f"{out.name} [{out.unit}]")
@@ -135,12 +140,15 @@ class _CountingEvaluations:
         self.cls.simulate = self.original
 
 
-def measure_model(name, count=MOVES, log=print):
+def measure_model(name, count=MOVES, log=print, views=("step",)):
     import ee3002
     from ee3002.explorer import Explorer
 
     model = ee3002.model(name)
-    explorer = Explorer(model, curves=CURVES.get(name))
+    # the main input's step and the parameters (the naive way has one input)
+    explorer = Explorer(model, curves=CURVES.get(name), views=views, outputs=model.outputs[0])
+    explorer.curves = {c["label"]: {**c["overrides"], "linear": c["linear"]}
+                       for c in explorer.description["curves"]}
     compute, redraw, naive_compute, naive_total, mismatch = [], [], [], [], 0.0
     plan = moves(explorer, count + WARMUP)
     with _CountingEvaluations() as counter:
@@ -150,7 +158,7 @@ def measure_model(name, count=MOVES, log=print):
             start = time.perf_counter()
             slider.value = value          # runs Explorer.update: compute + redraw
             redrawn = time.perf_counter()
-            responses = explorer.responses()
+            responses = explorer.responses()["y"]
             computed = time.perf_counter()
             n_compute, n_total, ys = naive_move(model, explorer)
             if k < WARMUP:
@@ -160,7 +168,7 @@ def measure_model(name, count=MOVES, log=print):
             naive_compute.append(n_compute)
             naive_total.append(n_total)
             for response, y in zip(responses, ys):
-                ours = np.asarray(response.outputs, dtype=float)
+                ours = np.asarray(response[0], dtype=float)
                 scale = max(np.max(np.abs(ours)), 1e-300)
                 mismatch = max(mismatch, float(np.max(np.abs(ours - y)) / scale))
         explorer.reset()
@@ -181,6 +189,7 @@ def run(log=print, count=MOVES):
 
     rows, notes, agreement = [], [], {}
     for name in ee3002.models():
+        every = measure_model(name, max(count // 2, 8), log, views=("step", "poles", "bode"))
         r = measure_model(name, count, log)
         c, d = median(r["compute"]), median(r["redraw"])
         nc, nt = median(r["naive_compute"]), median(r["naive_total"])
@@ -193,6 +202,10 @@ def run(log=print, count=MOVES):
         rows.append(Row("1b", "kernel compute + redraw: slider → `Image` PNG", label,
                         f"{ms(d)} (p90 {ms(quantile(r['redraw'], 0.9))})", "≤ 30 ms",
                         d <= REDRAW_GOAL))
+        e = median(every["redraw"])
+        rows.append(Row("1d", "kernel compute + redraw, every view (step, poles, Bode)", label,
+                        f"{ms(e)} (p90 {ms(quantile(every['redraw'], 0.9))})", "≤ 50 ms",
+                        e <= ALL_VIEWS_GOAL))
         rows.append(Row("1c", "naive: `.subs` → `control.tf` → `step_response` (+ new "
                         "pyplot PNG)", label,
                         f"{ms(nc)}, with the new figure {ms(nt)}: ours computes "

@@ -165,6 +165,11 @@ class Explorer:
         The first curve's first output's key numbers.
     figure : matplotlib.figure.Figure
         The one figure, redrawn in place.
+    lines : list of matplotlib.lines.Line2D
+        The step-response curves: per curve, per output shown.
+    result : dict
+        The last :func:`evaluate` (time, curves, key numbers of every curve
+        and output).
     widget : ipywidgets.VBox
         Everything, ready to display.
     """
@@ -205,9 +210,13 @@ class Explorer:
             slider.observe(self.update, names="value")
         out_names = ", ".join(o["html"] for o in self.description["outputs"])
         extras = [self.tie_box] if self.tie_box else []
+        # readouts in engineering notation (100 nF, 2.75 µH), not the widgets' own
+        self.readouts = {n: widgets.HTML(layout=widgets.Layout(width="11em"))
+                         for n in self.sliders}
+        self._rows = {n: widgets.HBox([self.sliders[n], self.readouts[n]]) for n in self.sliders}
         self.widget = widgets.VBox([
             widgets.HTML(f"<b>{html.escape(model.title)}</b>: step response of {out_names}"),
-            *self.sliders.values(), *extras,
+            *self._rows.values(), *extras,
             widgets.HBox([self.reset_button, self.span_box]), self.image, self.numbers])
         self._tie_changed()
         self.update()
@@ -239,7 +248,7 @@ class Explorer:
         tie = self.description["tie"]
         if not tie:
             return
-        self.sliders[tie[1]].layout.display = "none" if self.tie_box.value else None
+        self._rows[tie[1]].layout.display = "none" if self.tie_box.value else None
         self.sliders[tie[0]].description = (
             f"{self.sliders[tie[0]].description.split(' = ')[0].split(' [')[0]}"
             + (" = " + self._html(tie[1]) if self.tie_box.value else "")
@@ -331,6 +340,11 @@ class Explorer:
         if self._quiet:
             return
         self.result = self.responses()
+        units = {s["name"]: s["unit"] for s in self.description["sliders"]}
+        for name, value in self.values.items():
+            text = desc.engineering(value, units[name])
+            if self.readouts[name].value != text:
+                self.readouts[name].value = text
         self._draw()
         self.image.value = self._render()
         self.numbers.value = self._numbers_html()
@@ -354,7 +368,7 @@ class Explorer:
                              layout="constrained")
         grid = self.figure.add_gridspec(rows, 3 if wide else 2,
                                         width_ratios=[1.6, 1.6, 1.25][:3 if wide else 2])
-        self.step_axes, self.lines, self._units, self._names = [], [], [], []
+        self.step_axes, self._curves, self._units, self._names = [], [], [], []
         signals = {o["name"]: o for o in d["outputs"]}
         for k, group in enumerate(plots):
             ax = self.figure.add_subplot(grid[k, :2], sharex=self.step_axes[0] if k else None)
@@ -374,12 +388,13 @@ class Explorer:
                     line, = ax.plot([0, 1], [0, 0], color=COLOURS[(c + j) % 4],
                                     linestyle=DASHES[(c + 2 * j) % 4], lw=1.8, label=label,
                                     clip_on=False)
-                    self.lines.append((line, c, d["outputs"].index(signals[name])))
+                    self._curves.append((line, c, d["outputs"].index(signals[name])))
             if len(d["curves"]) > 1 or len(group) > 1:
                 ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=4, frameon=False,
                           borderaxespad=0.1, fontsize="small")
             self.step_axes.append(ax)
         self.step_axes[-1].set_xlabel("time t [s]")
+        self.lines = [line for line, _, _ in self._curves]
         self.pz_axes = None
         if wide:
             ax = self.figure.add_subplot(grid[:len(plots), 2])
@@ -410,7 +425,7 @@ class Explorer:
         scale, t_unit = _time_scale(r["t_final"])
         for k, ax in enumerate(self.step_axes):
             ax.set_xlim(0, r["t_final"] * scale)
-            mine = [(line, r["y"][c][o]) for line, c, o in self.lines if line.axes is ax]
+            mine = [(line, r["y"][c][o]) for line, c, o in self._curves if line.axes is ax]
             big = max(float(np.max(np.abs(y[np.isfinite(y)]), initial=0.0)) for _, y in mine)
             factor, unit = desc.axis_scale(big, self._units[k])
             for line, y in mine:
@@ -452,8 +467,9 @@ class Explorer:
                 r = desc.LOG_POLAR_INNER + (1 - desc.LOG_POLAR_INNER) * (k - low) / (high - low)
                 rings.append(ax.plot(r * np.cos(theta), r * np.sin(theta), color="0.75",
                                      lw=0.6)[0])
-                rings.append(ax.text(r * 0.71, r * 0.71, f"10$^{{{k}}}$", fontsize=8,
-                                     color="0.35"))
+                if (k - low) % math.ceil((high - low + 1) / 4) == 0 or k == high:
+                    rings.append(ax.text(r * 0.71, r * 0.71, f"10$^{{{k}}}$", fontsize=8,
+                                         color="0.35"))
             self._pz_rings, self._pz_frame = rings, frame
         if not hasattr(self, "_pz_markers"):
             self._pz_markers = [ax.plot([], [], linestyle="none", marker=m, ms=8, mfc="none",
@@ -467,7 +483,7 @@ class Explorer:
 
     def _dynamic(self):
         """Artists redrawn every update, and those redrawn when limits change."""
-        lines = [line for line, _, _ in self.lines]
+        lines = list(self.lines)
         axes = list(self.step_axes) + list(self.bode_axes or ())
         if self.bode_axes:
             lines += list(self.bode_lines)
@@ -481,9 +497,44 @@ class Explorer:
     # The full draw of this figure is mostly the layout and rasterising of
     # text (~1 ms a tick label; 88 ms with step and poles views, measured).
     # So it is drawn in layers: everything that never changes once (labels,
-    # legend, titles); the axes' ticks over it once per set of limits (the
-    # last AXIS_LAYERS kept); then, every update, the curves and spines on
-    # a copy of that layer.  The pixels are those of a full draw.
+    # legend, titles); each group of axes' ticks over it, once per set of
+    # that group's limits (the last AXIS_LAYERS kept per group: a slider
+    # move mostly changes one plot's limits, not all); then, every update,
+    # the curves and spines.  Groups are axes whose regions (ticks and
+    # labels) do not overlap, so restoring one never erases another.  The
+    # pixels are those of a full draw.
+    def _groups(self, renderer):
+        from matplotlib.transforms import Bbox
+
+        axes = list(self.step_axes) + list(self.bode_axes or ())
+        if self.pz_axes is not None:
+            axes.append(self.pz_axes)
+        boxes = [Bbox.from_extents(b.x0 - 1, b.y0 - 1, b.x1 + 1, b.y1 + 1) for b in
+                 (ax.get_tightbbox(renderer) for ax in axes)]
+        groups = [[k] for k in range(len(axes))]
+        merged = True
+        while merged:
+            merged = False
+            for i in range(len(groups)):
+                for j in range(i + 1, len(groups)):
+                    a = Bbox.union([boxes[k] for k in groups[i]])
+                    b = Bbox.union([boxes[k] for k in groups[j]])
+                    if a.overlaps(b):
+                        groups[i] += groups.pop(j)
+                        merged = True
+                        break
+                if merged:
+                    break
+        fig = self.figure.bbox
+        return [([axes[k] for k in g],
+                 Bbox.intersection(Bbox.union([boxes[k] for k in g]), fig) or fig)
+                for g in groups]
+
+    def _axis_artists(self, ax):
+        if ax is self.pz_axes:
+            return list(getattr(self, "_pz_rings", []))
+        return [ax.xaxis, ax.yaxis]
+
     def _render(self):
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
@@ -492,7 +543,9 @@ class Explorer:
             canvas = self._canvas = FigureCanvasAgg(self.figure)
             canvas.draw()
             self.figure.set_layout_engine("none")  # the layout stays put
-            self._static, self._layers = None, {}
+            self._static = None
+            self._group_list = self._groups(canvas.get_renderer())
+            self._layers = [{} for _ in self._group_list]
         lines, axis_artists, spines = self._dynamic()
         if self._static is None:
             hidden = lines + axis_artists + spines
@@ -504,18 +557,20 @@ class Explorer:
                 for artist in hidden:
                     artist.set_visible(True)
             self._static = canvas.copy_from_bbox(self.figure.bbox)
-        key = (tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xlabel(), ax.get_ylabel())
-                     for ax in list(self.step_axes) + list(self.bode_axes or ())),
-               getattr(self, "_pz_frame", None))
-        if key in self._layers:
-            canvas.restore_region(self._layers[key])
-        else:
-            canvas.restore_region(self._static)
-            for artist in axis_artists:
-                artist.axes.draw_artist(artist)
-            self._layers[key] = canvas.copy_from_bbox(self.figure.bbox)
-            if len(self._layers) > AXIS_LAYERS:
-                self._layers.pop(next(iter(self._layers)))
+        canvas.restore_region(self._static)
+        for (axes, bbox), layers in zip(self._group_list, self._layers):
+            key = tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xlabel(), ax.get_ylabel())
+                        if ax is not self.pz_axes else getattr(self, "_pz_frame", None)
+                        for ax in axes)
+            if key in layers:
+                canvas.restore_region(layers[key])
+                continue
+            for ax in axes:
+                for artist in self._axis_artists(ax):
+                    ax.draw_artist(artist)
+            layers[key] = canvas.copy_from_bbox(bbox)
+            if len(layers) > AXIS_LAYERS:
+                layers.pop(next(iter(layers)))
         for artist in lines + spines:
             artist.axes.draw_artist(artist)
         return _png(np.asarray(canvas.buffer_rgba()))

@@ -95,7 +95,7 @@ def watched(browser):
     contexts = []
 
     def make(origin, **kwargs):
-        context = browser.new_context(viewport={"width": 1280, "height": 900}, **kwargs)
+        context = browser.new_context(**{"viewport": {"width": 1280, "height": 900}, **kwargs})
         contexts.append(context)
         return Watched(context, origin)
 

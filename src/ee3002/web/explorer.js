@@ -709,9 +709,9 @@
  max-width:60rem;margin:1em 0;padding:.6em .8em;border:1px solid rgba(127,127,127,.45);border-radius:.4em;box-sizing:border-box;overflow-wrap:anywhere}
 html[data-theme=dark] .ee3002-explorer{--ee-c0:#5fb0ec;--ee-c1:#f28e2b;--ee-c2:#59c259;--ee-c3:#b89ae0;--ee-accent:#6cb4f0;
  color-scheme:dark;background:var(--pst-color-background,#121212);color:var(--pst-color-text-base,#ced6dd)}
-html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .output:has(> .ee3002-explorer){background:transparent}
+html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .output:has(> .ee3002-explorer){background:transparent!important}
 .ee3002-explorer .ee-title{font-weight:600;margin:0 0 .5em}
-.ee3002-explorer .ee-controls{display:grid;grid-template-columns:max-content minmax(6em,1fr) 7.5em;gap:.15em .8em;align-items:center}
+.ee3002-explorer .ee-controls{display:grid;grid-template-columns:max-content minmax(6em,1fr) max-content;gap:.15em .8em;align-items:center}
 .ee3002-explorer label{white-space:nowrap}
 .ee3002-explorer input[type=range]{width:100%;margin:0;accent-color:var(--ee-accent)}
 .ee3002-explorer input[type=number]{width:7em;font:inherit;color:inherit;background:transparent;border:1px solid rgba(127,127,127,.6);border-radius:.2em}
@@ -943,12 +943,13 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       tieBox = el(doc, "input", {type: "checkbox", id: uid + "-tie", "data-tie": spec.tie.join(",")});
       tieBox.checked = true;
       tieBox.addEventListener("change", () => { state.tied = tieBox.checked; showTie(); update(); });
-      extra.append(el(doc, "label", {for: uid + "-tie"}, [tieBox, ` tie ${a.s.symbol.join("")} = ${b.s.symbol.join("")} (equal in SI units)`]));
+      extra.append(el(doc, "label", {for: uid + "-tie"}, [tieBox, " tie "].concat(symbolNodes(doc, a.s.symbol), [" = "],
+        symbolNodes(doc, b.s.symbol), [" (equal in SI units)"])));
     }
     function showTie() {
       if (!spec.tie) return;
       const a = rows.find(r => r.s.name === spec.tie[0]), b = rows.find(r => r.s.name === spec.tie[1]);
-      a.tieText.data = state.tied ? " = " + b.s.symbol.join("") : "";
+      a.tieText.data = state.tied ? " = " + b.s.symbol[0] + (b.s.symbol[1] ? b.s.symbol[1].replace(/./g, c => "ₐₑₜₘₗ"["aetml".indexOf(c)] || c) : "") : "";
       for (const node of [b.label, b.input, b.out]) node.hidden = state.tied;
       if (state.tied) { state.values[b.s.name] = state.values[a.s.name]; show(rows.indexOf(b)); }
     }
@@ -1104,7 +1105,8 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
               d += `M${pz.c + r} ${pz.c}A${r} ${r} 0 1 0 ${pz.c - r} ${pz.c}A${r} ${r} 0 1 0 ${pz.c + r} ${pz.c}`;
               t.setAttribute("x", (pz.c + 0.71 * r + 2).toFixed(1));
               t.setAttribute("y", (pz.c - 0.71 * r - 2).toFixed(1));
-              t.textContent = "10" + superscript(ring);
+              const every = Math.ceil((k1 - k0 + 1) / 4);
+              t.textContent = (ring - k0) % every === 0 || ring === k1 ? "10" + superscript(ring) : "";
             } else if (t.textContent) t.textContent = "";
           });
           pz.rings.setAttribute("d", d);
