@@ -1019,12 +1019,13 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
         const labels = Array.from({length: 12}, () => el(doc, "text", {x: 0, y: 0, "font-size": "11px"}, [""], SVG));
         const axes = el(doc, "path", {class: "ee-faint", d: `M${c - R - 6} ${c}H${c + R + 6}M${c} ${c - R - 6}V${c + R + 6}`}, [], SVG);
         const poles = el(doc, "path", {class: "ee-pole", d: ""}, [], SVG), zeros = el(doc, "path", {class: "ee-zero", d: ""}, [], SVG);
-        svg.append(axes, rings, ...labels, poles, zeros,
+        const none = doc.createTextNode("");
+        svg.append(axes, rings, ...labels, poles, zeros, el(doc, "text", {x: c, y: c - 8, "text-anchor": "middle"}, [none], SVG),
           el(doc, "text", {x: 2, y: S + 12}, ["poles × zeros ○, log-polar:"], SVG),
           el(doc, "text", {x: 2, y: S + 26}, ["a ring a decade (rad/s), left = stable"], SVG));
         wrap.append(svg);
         plotsDiv.append(wrap);
-        views.pz = {rings, labels, poles, zeros, c, R, frame: null, d: ["", ""]};
+        views.pz = {rings, labels, poles, zeros, none, c, R, frame: null, d: ["", ""]};
       }
       if (spec.views.includes("bode")) {
         const Wb = Math.round(Math.min(720, width)), H = 200, wrap = el(doc, "div", {class: "ee-bode"});
@@ -1048,12 +1049,10 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       keysDiv.textContent = "";
       views.items = [];
       spec.curves.forEach((c, ci) => spec.outputs.forEach((o, oi) => {
-        const head = doc.createTextNode(""), main = doc.createTextNode(""), rest = doc.createTextNode("");
+        const head = el(doc, "span"), main = doc.createTextNode(""), rest = doc.createTextNode("");
         const li = el(doc, "li", {}, [head, main, el(doc, "small", {}, [rest])]);
-        const who = [];
-        if (spec.curves.length > 1) who.push(c.label);
-        if (spec.outputs.length > 1) who.push(o.symbol.join(""));
-        head.data = who.length ? who.join(", ") + ": " : "";
+        if (spec.curves.length > 1) head.append(c.label + (spec.outputs.length > 1 ? ", " : ": "));
+        if (spec.outputs.length > 1) head.append(...symbolNodes(doc, o.symbol), ": ");
         numbersList.append(li);
         const data = {};
         for (const key of KEYS) {
@@ -1115,6 +1114,8 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
         let dp = "", dz = "";
         for (const p of first.poles) { const [x, yy] = at(p); dp += `M${(x - 5).toFixed(1)} ${(yy - 5).toFixed(1)}l10 10m0 -10l-10 10`; }
         for (const p of first.zeros) { const [x, yy] = at(p); dz += `M${(x + 5).toFixed(1)} ${yy.toFixed(1)}a5 5 0 1 0 -10 0a5 5 0 1 0 10 0`; }
+        const none = first.poles.length + first.zeros.length ? "" : "no poles, no zeros";
+        if (pz.none.data !== none) pz.none.data = none;
         if (pz.d[0] !== dp) pz.poles.setAttribute("d", pz.d[0] = dp);
         if (pz.d[1] !== dz) pz.zeros.setAttribute("d", pz.d[1] = dz);
       }
