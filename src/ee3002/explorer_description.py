@@ -386,7 +386,7 @@ def engineering(value, unit="", digits=3):
     prefixed = bool(unit) and not unit.startswith(("kg", "%", "°")) and group in PREFIXES
     if prefixed:
         mantissa, suffix = value / 10.0 ** (3 * group), f" {PREFIXES[group]}{unit}"
-    elif -3 <= power < 4 or not unit and -3 <= power < 4:
+    elif -3 <= power < 4:
         mantissa, suffix = value, f"{space}{unit}"
     else:
         mantissa = value / 10.0 ** (3 * group)

@@ -995,7 +995,7 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
         svg.append(yText);
         const lines = [];
         spec.curves.forEach((c, ci) => outs.forEach((o, j) => {
-          const cls = "ee-curve ee-c" + ((ci + j) % 4 + (j && spec.curves.length === 1 ? 0 : 0)) % 4;
+          const cls = "ee-curve ee-c" + (ci + j) % 4;
           const line = el(doc, "polyline", {class: cls, "data-curve": c.label, "data-output": spec.outputs[o].name}, [], SVG);
           svg.append(line);
           lines.push({line, ci, o, drawn: ""});
@@ -1030,16 +1030,14 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       if (spec.views.includes("bode")) {
         const Wb = Math.round(Math.min(720, width)), H = 200, wrap = el(doc, "div", {class: "ee-bode"});
         const half = width >= 600, Hb = half ? H : 2 * H;
-        const svg = el(doc, "svg", {viewBox: `0 0 ${Wb} ${Hb + (half ? 0 : 0)}`, role: "img", "aria-label": "Bode plot: magnitude and phase of the first output over the main input"}, [], SVG);
+        const svg = el(doc, "svg", {viewBox: `0 0 ${Wb} ${Hb}`, role: "img", "aria-label": "Bode plot: magnitude and phase of the first output over the main input"}, [], SVG);
         const boxes = half ? [{x0: 52, x1: Wb / 2 - 10, y0: H - 38, y1: 8}, {x0: Wb / 2 + 48, x1: Wb - 10, y0: H - 38, y1: 8}]
           : [{x0: 52, x1: Wb - 10, y0: H - 38, y1: 8}, {x0: 52, x1: Wb - 10, y0: 2 * H - 38, y1: H + 8}];
         const frames = boxes.map(b => Frame(doc, svg, b, true));
         const curves = frames.map(() => el(doc, "polyline", {class: "ee-curve ee-c0"}, [], SVG));
         boxes.forEach((b, k) => svg.append(curves[k],
           el(doc, "text", {x: (b.x0 + b.x1) / 2, y: b.y0 + 32, "text-anchor": "middle"}, ["ω [rad/s]"], SVG),
-          el(doc, "text", {transform: `translate(12 ${(b.y0 + b.y1) / 2}) rotate(-90)`, "text-anchor": "middle", x: 0, y: 0}, [k ? "phase [°]" : "|G(jω)| [dB]"], SVG)));
-        if (half) curves.forEach(() => 0);
-        svg.querySelectorAll("text[transform]")[1] && svg.querySelectorAll("text[transform]")[1].setAttribute("transform", `translate(${boxes[1].x0 - 38} ${(boxes[1].y0 + boxes[1].y1) / 2}) rotate(-90)`);
+          el(doc, "text", {transform: `translate(${b.x0 - 40} ${(b.y0 + b.y1) / 2}) rotate(-90)`, "text-anchor": "middle"}, [k ? "phase [°]" : "|G(jω)| [dB]"], SVG)));
         wrap.append(svg);
         plotsDiv.append(wrap);
         views.bode = {frames, curves};
