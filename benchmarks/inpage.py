@@ -70,8 +70,8 @@ def run(site=None, log=print, moves=MOVES):
             page = context.new_page()
             page.on("pageerror", lambda exc: errors.append(str(exc)))
             page.goto(f"{base}/notebooks/{path.name}", wait_until="load")
-            page.wait_for_function("document.querySelectorAll('div.ee3002-explorer svg').length"
-                                   " === document.querySelectorAll('div.ee3002-explorer').length")
+            page.wait_for_function("Array.from(document.querySelectorAll('div.ee3002-explorer'))"
+                                   ".every(e => e.querySelector('svg'))")
             ids = page.eval_on_selector_all("div.ee3002-explorer", "els => els.map(e => e.id)")
             specs = page.eval_on_selector_all(
                 "div.ee3002-explorer",
