@@ -872,25 +872,36 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
           : box.x0 + (v - lo) / (hi - lo) * (box.x1 - box.x0);
       },
       py(v) { return box.y0 - (v - frame.y.lo) / (frame.y.hi - frame.y.lo) * (box.y0 - box.y1); },
-      /** polyline points of (xs, ys), y clamped to the frame */
+      /** polyline points of (xs, ys), y clamped to the frame, one decimal;
+       * the inner points of a horizontal run draw nothing and are left out.
+       * The x text is kept per x range, the y text comes from a table of
+       * tenths (number-to-text conversion was most of the cost). */
       points(xs, ys) {
-        const {lo, hi} = frame.y, parts = new Array(xs.length);
-        let prev = null;
-        let n = 0;
-        for (let k = 0; k < xs.length; k++) {
-          const v = Number.isFinite(ys[k]) ? Math.min(hi, Math.max(lo, ys[k])) : lo;
-          const y = Math.round(frame.py(v) * 10) / 10, x = Math.round(frame.px(xs[k]) * 10) / 10;
-          // the inner points of a horizontal run draw nothing: left out
-          if (k > 0 && k < xs.length - 1 && y === prev && Math.round(frame.py(Math.min(hi, Math.max(lo, Number.isFinite(ys[k + 1]) ? ys[k + 1] : lo))) * 10) / 10 === y) continue;
-          parts[n++] = x + "," + y;
-          prev = y;
+        const n = xs.length, {lo, hi} = frame.y, s = (box.y0 - box.y1) / (hi - lo);
+        const key = frame.x.lo + "," + frame.x.hi + "," + n;
+        if (frame.xKey !== key) {
+          frame.xKey = key;
+          frame.xText = Array.from(xs, v => Math.round(frame.px(v) * 10) / 10 + ",");
         }
-        parts.length = n;
-        return parts.join(" ");
+        const xt = frame.xText, rows = frame.rows && frame.rows.length === n ? frame.rows : (frame.rows = new Int32Array(n));
+        for (let k = 0; k < n; k++) {
+          let v = ys[k];
+          v = Number.isFinite(v) ? (v < lo ? lo : v > hi ? hi : v) : lo;
+          rows[k] = Math.round((box.y0 - (v - lo) * s) * 10);
+        }
+        const text = r => TENTHS[r] || String(r / 10);
+        let out = xt[0] + text(rows[0]);
+        for (let k = 1; k < n - 1; k++) {
+          if (rows[k] !== rows[k - 1] || rows[k] !== rows[k + 1]) out += " " + xt[k] + text(rows[k]);
+        }
+        return n > 1 ? out + " " + xt[n - 1] + text(rows[n - 1]) : out;
       }};
     g.append(rect);
     return frame;
   }
+
+  // "0", "0.1", ... "800": y coordinates as text, by tenths of a pixel
+  const TENTHS = Array.from({length: 8001}, (_, i) => String(i / 10));
 
   let mounted = 0;
 
