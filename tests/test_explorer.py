@@ -210,3 +210,18 @@ def test_bode_phase_starts_on_the_low_frequency_branch():
     w, mag = ex.bode_lines[0].get_data()
     slope = (mag[-1] - mag[0]) / (math.log10(w[-1]) - math.log10(w[0]))
     assert slope == pytest.approx(-20.0)
+
+
+def test_nonlinear_curve_stops_over_the_top_and_says_so():
+    pend = ee3002.model("pendulum")
+    ex = step_explorer(pend, curves={"linearised": {}, "nonlinear": {"linear": False}})
+    assert "over the top" not in ex.numbers.value  # 1 N·m swings
+    ex.set(Tc=15.0)
+    stopped = pend.step(timepts=ex.result["time"], amplitude=15.0, linear=False,
+                        stop=pend.explorer_stop).stopped
+    nonlinear = ex.result["y"][1][0]
+    np.testing.assert_array_equal(np.isnan(nonlinear), ex.result["time"] > stopped)
+    numbers = ex.result["numbers"][1][0]
+    assert numbers["stop_time"] == stopped and numbers["peak"] is None
+    assert "over the top: it spins on, faster every turn: it stops at" in ex.numbers.value
+    assert np.all(np.isfinite(ex.result["y"][0][0]))

@@ -36,7 +36,8 @@ const results = cases.map(c => {
   return {t_final: r.t_final, time: Array.from(r.time), y: r.y.map(a => a.map(b => Array.from(b))),
           numbers: r.numbers,
           words: r.numbers.map((row, ci) => row.map((n, o) => explorer.sentences(n,
-            specs[c.spec].outputs[o].unit, specs[c.spec].inputs[0].unit)))};
+            specs[c.spec].outputs[o].unit, specs[c.spec].inputs[0].unit,
+            specs[c.spec].stop && specs[c.spec].stop.meaning)))};
 });
 process.stdout.write(JSON.stringify(results));
 """
@@ -98,8 +99,8 @@ def model_cases(name, n_random=4):
         if kind == "random":
             for s in steps:
                 values[s["name"]] = float(rng.uniform(-s["max"], s["max"]))
-            if not model.is_linear:  # python's DOP853 (rtol 1e-11) takes minutes on fast spins
-                values[steps[0]["name"]] = min(1.0, 50 * point["m"] * point["l"] ** 2)
+            if not model.is_linear:  # swinging, or over the top (stopped two turns in)
+                values[steps[0]["name"]] = float(rng.choice([1.0, 15.0]))
         py = evaluate(model, description, values)
         cases.append({"spec": 0, "values": values, "py": py, "what": f"{name} {kind} {values}"})
     return spec, cases
@@ -167,7 +168,8 @@ def test_js_evaluate_matches_python(name, tmp_path):
                 numbers = py["numbers"][ci][o]
                 assert_same_numbers(numbers, result["numbers"][ci][o], dt, what)
                 words = desc.sentences(numbers, spec["outputs"][o]["unit"],
-                                       spec["inputs"][0]["unit"])
+                                       spec["inputs"][0]["unit"],
+                                       (spec["stop"] or {}).get("meaning"))
                 if all(same_number(numbers[k], result["numbers"][ci][o][k], 1e-9, 1e-12)
                        for k in numbers if k not in ("poles", "zeros")):
                     assert result["words"][ci][o][0] == words[0], what
@@ -496,21 +498,26 @@ def test_spec_nonlinear_code_computes_state_free_parts_once():
 
 @needs_node
 def test_js_nonlinear_pendulum_is_close_to_python(tmp_path):
-    """The DOP853 integration agrees with python's far inside the 1e-6 of
-    the general test, swinging and going over the top."""
+    """The page's DOP853 integration agrees with python's far inside the
+    1e-6 of the general test, swinging and going over the top (both stop two
+    turns in, at the same sample)."""
     model = ee3002.model("pendulum")
     spec = explorer_spec(model, curves={"nonlinear": {"linear": False}}, t_final=model.t_final)
     points = [({}, 1.0), ({}, 15.0), ({"m": 0.5, "l": 0.3, "g": 20.0}, 2.0),
               ({"m": 2.0, "l": 2.0, "g": 1.5}, 20.0)]
     cases = []
     for params, amplitude in points:
-        resp = model.step(amplitude=amplitude, linear=False, **params)
+        resp = model.step(amplitude=amplitude, linear=False, stop=model.explorer_stop, **params)
         cases.append({"spec": 0, "values": {**params, "Tc": amplitude},
                       "y": np.asarray(resp.outputs).tolist()})
-    for case, result in zip(cases, run_node(tmp_path, [spec], cases)):
-        py = np.asarray(case["y"])
-        np.testing.assert_allclose(result["y"][0][0], py, rtol=1e-8,
-                                   atol=1e-12 * np.max(np.abs(py)), err_msg=str(case["values"]))
+    sent = [{k: c[k] for k in ("spec", "values")} for c in cases]
+    for case, result in zip(cases, run_node(tmp_path, [spec], sent)):
+        py = np.asarray(case["y"], dtype=float)  # NaN after the stop (over the top)
+        js = np.array([np.nan if v is None else v for v in result["y"][0][0]])
+        np.testing.assert_array_equal(np.isnan(js), np.isnan(py), err_msg=str(case["values"]))
+        # python's odeint (LSODA) near zero is good to ~1e-11 of the swing
+        np.testing.assert_allclose(js, py, rtol=1e-8, atol=1e-10 * np.nanmax(np.abs(py)),
+                                   err_msg=str(case["values"]))
 
 
 def test_spec_carries_pythons_integrator_tableau():

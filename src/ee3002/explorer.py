@@ -104,10 +104,15 @@ def evaluate(model, description, values, span=None):
         here = {**params, **curve["overrides"]}
         curve_y, curve_numbers = [], []
         for o, pairs in zip(outputs, per_output):
+            stop = None
             if not curve["linear"]:
-                y = np.asarray(model.step(timepts=time, output=o, input=inputs[0],
-                                          amplitude=steps[inputs[0]], linear=False,
-                                          **here).outputs, dtype=float)
+                # a curve that leaves the model's bound (the pendulum over the
+                # top) ends there: NaN after, as the page's
+                response = model.step(timepts=time, output=o, input=inputs[0],
+                                      amplitude=steps[inputs[0]], linear=False,
+                                      stop=getattr(model, "explorer_stop", None), **here)
+                y = np.asarray(response.outputs, dtype=float)
+                stop = response.stopped
             else:
                 y = np.zeros_like(time)
                 for i in inputs:
@@ -119,7 +124,7 @@ def evaluate(model, description, values, span=None):
             if rails:
                 y = np.clip(y, rails[0], rails[1])
             curve_y.append(y)
-            curve_numbers.append(key_numbers(time, y, pairs, steps, rails=rails))
+            curve_numbers.append(key_numbers(time, y, pairs, steps, rails=rails, stopped=stop))
         ys.append(curve_y)
         numbers.append(curve_numbers)
     return {"time": time, "y": ys, "numbers": numbers, "systems": systems,
@@ -586,7 +591,8 @@ class Explorer:
                     who.append(html.escape(curve["label"]))
                 if len(d["outputs"]) > 1:
                     who.append(out["html"])
-                words = desc.sentences(r["numbers"][c][o], out["unit"], input_unit)
+                words = desc.sentences(r["numbers"][c][o], out["unit"], input_unit,
+                                       (d["stop"] or {}).get("meaning"))
                 head = (", ".join(who) + ": ") if who else ""
                 items.append(f"<li>{head}{html.escape('; '.join(words[:1]))}<br>"
                              f"<small>{html.escape('; '.join(words[1:]))}</small></li>")

@@ -233,7 +233,9 @@ def describe(model, outputs=None, curves=None, t_final=None, steps=None, views=N
         ``plots`` (output names grouped by unit, one step plot each),
         ``sliders`` (:func:`sliders`), ``curves`` (label, ``linear``,
         ``overrides``), ``views``, ``rails``, ``tie``, ``t_final`` (fixed
-        window or ``None``), ``model_t_final`` [s] (the model's own scale,
+        window or ``None``), ``stop`` (where a nonlinear curve ends:
+        ``output``, ``bound``, ``meaning``; ``None``), ``model_t_final`` [s]
+        (the model's own scale,
         for responses that never settle) and ``n_points``.
 
     Raises
@@ -290,10 +292,19 @@ def describe(model, outputs=None, curves=None, t_final=None, steps=None, views=N
         "views": [v for v in VIEWS if v in views],
         "rails": {n: [float(lo), float(hi)] for n, (lo, hi) in rails.items()},
         "tie": list(tie) if tie else None,
+        "stop": _stop(model, outputs, curve_list),
         "t_final": t_final,
         "model_t_final": model.t_final,
         "n_points": N_POINTS,
     }
+
+
+def _stop(model, outputs, curves):
+    """The model's ``explorer_stop`` for nonlinear curves, as plain data."""
+    stop = getattr(model, "explorer_stop", None)
+    if stop is None or all(c["linear"] for c in curves) or stop.output not in outputs:
+        return None
+    return {"output": stop.output, "bound": float(stop.bound), "meaning": stop.meaning}
 
 
 def nice_ceil(x):
@@ -553,7 +564,7 @@ def pole_text(p):
     return "0"
 
 
-def sentences(numbers, unit, input_unit):
+def sentences(numbers, unit, input_unit, meaning=None):
     """The key numbers as short sentences, the same in both front-ends.
 
     Parameters
@@ -562,6 +573,9 @@ def sentences(numbers, unit, input_unit):
         From :func:`ee3002.metrics.key_numbers`.
     unit, input_unit : str
         Units of the output and of the main input.
+    meaning : str, optional
+        What a stopped nonlinear curve did (the description's
+        ``stop["meaning"]``).
 
     Returns
     -------
@@ -608,6 +622,9 @@ def sentences(numbers, unit, input_unit):
                    f"t = {e(n['saturation_time'], 's')} and stays there")
     if kind not in ("flat", "static") and n["peak"] is not None:
         out[-1] += f"; peak {e(n['peak'], unit)} at t = {e(n['peak_time'], 's')}"
+    if n.get("stop_time") is not None:
+        out[-1] += (f"; {meaning or 'the curve left its bound'}: it stops at "
+                    f"t = {e(n['stop_time'], 's')}")
     upper = [p for p in n["poles"] if complex(p).imag >= 0]
     if upper:
         out.append("poles: s = " + ", ".join(pole_text(p) for p in upper) + " rad/s")

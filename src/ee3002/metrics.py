@@ -89,7 +89,7 @@ def _sorted_poles(poles):
     return sorted((complex(p) for p in poles), key=lambda p: (abs(p), p.imag))
 
 
-def key_numbers(time, y, systems, steps, rails=None):
+def key_numbers(time, y, systems, steps, rails=None, stopped=None):
     """The key numbers of one output's step response.
 
     Parameters
@@ -105,6 +105,9 @@ def key_numbers(time, y, systems, steps, rails=None):
         ``{input name: step size}`` in each input's unit.
     rails : tuple of float, optional
         ``(low, high)`` the output is clipped to.
+    stopped : float, optional
+        Time [s] at which a nonlinear curve was stopped (the model's
+        ``explorer_stop``); the samples after it are NaN.
 
     Returns
     -------
@@ -122,7 +125,8 @@ def key_numbers(time, y, systems, steps, rails=None):
         ``final_rate`` and ``rate_order`` (a growing response's final
         ``d^n y / dt^n``, ``n = rate_order``), ``frequency`` [rad/s] (an
         undamped oscillation's), ``saturated`` (bool),
-        ``saturation_time`` [s] and ``t_final`` [s] (the window).
+        ``saturation_time`` [s], ``stop_time`` [s] (where a nonlinear curve
+        was stopped, else ``None``) and ``t_final`` [s] (the window).
     """
     import control
 
@@ -140,7 +144,7 @@ def key_numbers(time, y, systems, steps, rails=None):
               "jump": None, "dc_gain": dc.real if math.isfinite(dc.real) and dc.imag == 0
               else None, "poles": poles, "zeros": zeros, "final_rate": None,
               "rate_order": None, "frequency": None, "saturated": False,
-              "saturation_time": None, "t_final": float(time[-1])}
+              "saturation_time": None, "stop_time": stopped, "t_final": float(time[-1])}
     finite = bool(np.all(np.isfinite(y)))
     if not active or (finite and not np.any(y)):
         return result

@@ -16,7 +16,7 @@ SITE = Path(__file__).resolve().parents[2] / "_build" / "html"
 EXPLORER_PAGES = sorted(p.name for p in (SITE / "notebooks").glob("*.html")) \
     if (SITE / "notebooks").exists() else []
 DESCRIPTION_KEYS = ("model", "title", "outputs", "inputs", "plots", "sliders", "curves",
-                    "views", "rails", "tie", "t_final", "model_t_final", "n_points")
+                    "views", "rails", "tie", "stop", "t_final", "model_t_final", "n_points")
 
 #: The page's state of every explorer: spec, slider values, tie, key numbers.
 READ_JS = """() => Array.from(document.querySelectorAll('div.ee3002-explorer')).map(el => {

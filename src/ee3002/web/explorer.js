@@ -202,7 +202,7 @@
         t = last ? ti : t + hs;
         h = last ? Math.max(h, hs * grow) : hs * grow;
       }
-      sample(i, x);
+      if (sample(i, x) === false) return true;  // stopped by the caller
     }
     return true;
   }
@@ -403,7 +403,7 @@
   }
 
   /** Port of ee3002.metrics.key_numbers; systems: [{input, tf}] main first. */
-  function keyNumbers(time, y, systems, steps, rails) {
+  function keyNumbers(time, y, systems, steps, rails, stopped) {
     const active = systems.filter(s => steps[s.input] !== 0);
     const use = active.length ? active : systems.slice(0, 1);
     const poles = sortPoles([].concat(...use.map(s => s.tf.poles)));
@@ -412,7 +412,7 @@
       settling_time: null, overshoot: null, peak: null, peak_time: null, jump: null,
       dc_gain: Number.isFinite(dc) ? dc : null, poles, zeros: sortPoles(main.zeros),
       final_rate: null, rate_order: null, frequency: null, saturated: false,
-      saturation_time: null, t_final: time[time.length - 1]};
+      saturation_time: null, stop_time: stopped === undefined ? null : stopped, t_final: time[time.length - 1]};
     const finite = y.every(Number.isFinite);
     if (!active.length || (finite && y.every(v => v === 0))) return r;
     if (finite) {
@@ -532,6 +532,7 @@
     });
     const tFinal = span || spec.t_final || Math.max(...windows), count = spec.n_points;
     const time = timeGrid(tFinal, count), dt = tFinal / (count - 1);
+    const stops = spec.curves.map(() => null);
     const y = spec.curves.map((curve, ci) => {
       const p = Object.assign({}, params, curve.overrides);
       let ys;
@@ -541,12 +542,18 @@
       } else {
         const [x0, u0] = code.initial(p), inp = u0.slice();
         inp[spec.nonlinear.input_index] += u[0];
-        ys = spec.outputs.map(() => new Float64Array(count));
+        ys = spec.outputs.map(() => new Float64Array(count).fill(NaN));
+        // the model's stop (the pendulum over the top): NaN from the first
+        // sample past the bound, as python's
+        const si = spec.stop ? spec.outputs.findIndex(o => o.name === spec.stop.output) : -1;
+        let at = null;
         const ok = integrate(code, code.constants(inp, p), x0, time, (k, x) => {
           const o = code.outputs(x, inp, p);
+          if (si >= 0 && Math.abs(o[si]) >= spec.stop.bound) { at = k; return false; }
           for (let j = 0; j < ys.length; j++) ys[j][k] = o[j];
         });
         if (!ok) ys.forEach(a => a.fill(NaN));
+        stops[ci] = at === null ? null : time[at];
       }
       spec.outputs.forEach((o, j) => {
         const rail = spec.rails[o.name];
@@ -554,7 +561,7 @@
       });
       return ys;
     });
-    const numbers = y.map((ys, ci) => ys.map((yo, j) => keyNumbers(time, yo, systems[ci][j], steps, spec.rails[spec.outputs[j].name])));
+    const numbers = y.map((ys, ci) => ys.map((yo, j) => keyNumbers(time, yo, systems[ci][j], steps, spec.rails[spec.outputs[j].name], stops[ci])));
     return {time, y, numbers, systems, t_final: tFinal};
   }
 
@@ -622,7 +629,7 @@
   }
 
   /** Port of ee3002.explorer_description.sentences. */
-  function sentences(n, unit, inputUnit) {
+  function sentences(n, unit, inputUnit, meaning) {
     const e = engineering, kind = n.behaviour, out = [];
     if (kind === "flat") out.push(`no step: the output stays at ${e(0, unit)}`);
     else if (kind === "static") out.push(`static gain: the output is ${e(n.steady_state, unit)} at once (no dynamics: no rise or settling time)`);
@@ -643,6 +650,7 @@
     } else if (kind === "unstable") out.push("unstable: a pole in the right half plane, the response grows without bound");
     else if (kind === "saturates") out.push(`saturates: reaches the ${e(n.steady_state, unit)} rail at t = ${e(n.saturation_time, "s")} and stays there`);
     if (kind !== "flat" && kind !== "static" && n.peak !== null) out[out.length - 1] += `; peak ${e(n.peak, unit)} at t = ${e(n.peak_time, "s")}`;
+    if (n.stop_time !== null && n.stop_time !== undefined) out[out.length - 1] += `; ${meaning || "the curve left its bound"}: it stops at t = ${e(n.stop_time, "s")}`;
     const upper = n.poles.filter(p => p[1] >= 0);
     out.push(upper.length ? "poles: s = " + upper.map(poleText).join(", ") + " rad/s" : "no poles");
     const zeros = n.zeros.filter(p => p[1] >= 0);
@@ -703,7 +711,7 @@
   const SVG = "http://www.w3.org/2000/svg", STEPS = 1000;
   const KEYS = ["behaviour", "steady_state", "settled", "rise_time", "settling_time", "overshoot",
     "peak", "peak_time", "jump", "dc_gain", "poles", "zeros", "final_rate", "rate_order",
-    "frequency", "saturated", "saturation_time", "t_final"];
+    "frequency", "saturated", "saturation_time", "stop_time", "t_final"];
   const CSS = `
 .ee3002-explorer{--ee-c0:#1f77b4;--ee-c1:#d95f02;--ee-c2:#2ca02c;--ee-c3:#9467bd;--ee-accent:#1f6fb4;
  max-width:60rem;margin:1em 0;padding:.6em .8em;border:1px solid rgba(127,127,127,.45);border-radius:.4em;box-sizing:border-box;overflow-wrap:anywhere}
@@ -1146,7 +1154,7 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       }
       const inputUnit = spec.inputs[0].unit;
       for (const item of views.items) {
-        const n = numbers[item.ci][item.oi], words = sentences(n, spec.outputs[item.oi].unit, inputUnit);
+        const n = numbers[item.ci][item.oi], words = sentences(n, spec.outputs[item.oi].unit, inputUnit, spec.stop && spec.stop.meaning);
         const main = words[0], rest = words.slice(1).join("; ");
         if (item.main.data !== main) item.main.data = main;
         if (item.rest.data !== rest) item.rest.data = rest;
