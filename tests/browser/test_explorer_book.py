@@ -241,7 +241,9 @@ PROMPTS = [
      > 3 * abs(first(b, "nonlinear")["peak"] / first(b, "linearised")["peak"] - 1)),
     ("03-pendulum.html", "pendulum", "theta",
      "past about 7.1 N·m the nonlinear pendulum goes over the top",
-     [{"Tc": 7.5}], lambda b, a: first(a, "nonlinear")["peak"] > math.pi),
+     [{"Tc": 7.5}],  # past the top it spins on: the page stops the curve two turns in
+     lambda b, a: first(a, "nonlinear")["stop_time"] is not None
+     and first(b, "nonlinear")["stop_time"] is None),
     ("03-pendulum.html", "pendulum", "theta",
      "a longer rod l slows the oscillation",
      [{"l": 2.0}], lambda b, a: first(a)["frequency"] < first(b)["frequency"]),
