@@ -70,8 +70,8 @@ def run(site=None, log=print, moves=MOVES):
             page = context.new_page()
             page.on("pageerror", lambda exc: errors.append(str(exc)))
             page.goto(f"{base}/notebooks/{path.name}", wait_until="load")
-            page.wait_for_function("document.querySelectorAll('div.ee3002-explorer svg').length"
-                                   " === document.querySelectorAll('div.ee3002-explorer').length")
+            page.wait_for_function("Array.from(document.querySelectorAll('div.ee3002-explorer'))"
+                                   ".every(e => e.querySelector('svg'))")
             ids = page.eval_on_selector_all("div.ee3002-explorer", "els => els.map(e => e.id)")
             specs = page.eval_on_selector_all(
                 "div.ee3002-explorer",
@@ -80,7 +80,9 @@ def run(site=None, log=print, moves=MOVES):
             for index, element_id in enumerate(ids):
                 spec = specs[index] or {}
                 model = spec.get("model") or re.sub(r"^ee3002-|-[0-9a-f]{12}.*$", "", element_id)
-                output = (spec.get("output") or {}).get("name", "?")
+                output = ", ".join(o["name"] for o in spec.get("outputs") or []) or "?"
+                views = [v for v in spec.get("views") or [] if v != "step"]
+                output += f" [+ {', '.join(views)}]" if views else ""
                 curves = len(spec.get("curves") or [None])
                 times = [t / 1e3 for t in page.evaluate(
                     _MOVE_SCRIPT, {"index": index, "moves": moves, "warmup": WARMUP})]
