@@ -101,8 +101,10 @@ def run(log=print, count=MOVES):
         slider.value = value  # Explorer.update: both curves, numbers, PNG
         updated = time.perf_counter()
         with counter:
-            pend.step(timepts=explorer.timepts, amplitude=explorer.sliders["amplitude"].value,
-                      linear=False, stop=pend.explorer_stop, **explorer.values())
+            values = explorer.values
+            pend.step(timepts=explorer.result["time"], amplitude=values["Tc"], linear=False,
+                      stop=pend.explorer_stop,
+                      **{n: v for n, v in values.items() if n in pend.parameters})
         computed = time.perf_counter()
         name = next(n for n, s in explorer.sliders.items() if s is slider)
         alone.sliders[name].value = value

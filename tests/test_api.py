@@ -141,8 +141,8 @@ def test_explorer_slider_per_parameter_and_redraw_in_place(name):
 
     before = plt.get_fignums()
     model = ee3002.model(name)
-    ex = step_explorer(model)
-    assert set(ex.sliders) == set(model.parameters) | {"amplitude"}
+    ex = step_explorer(model, tie=False)  # tied, Ke's own slider would do nothing
+    assert set(ex.sliders) == set(model.parameters) | set(model.inputs)
     figure, lines = ex.figure, list(ex.lines)
     matters = model.transfer_function().free_symbols
     for pname, p in model.parameters.items():
@@ -151,12 +151,16 @@ def test_explorer_slider_per_parameter_and_redraw_in_place(name):
         assert abs(slider.value - p.default) <= 1e-12 * abs(p.default)
         for end in (p.bounds[0], p.bounds[1]):
             image, y_before = ex.image.value, lines[0].get_ydata().copy()
+            t_before = lines[0].get_xdata().copy()
             slider.value = end
-            y = lines[0].get_ydata()
+            t, y = lines[0].get_xdata(), lines[0].get_ydata()
             assert np.all(np.isfinite(y))
             assert ex.figure is figure and ex.lines == lines
             if p.symbol in matters and end != p.default:
-                assert not np.array_equal(y, y_before), (name, pname, end)
+                # the window follows the dynamics: a first-order lag's curve
+                # keeps its shape on a window of 6 tau, so the curve is (t, y)
+                assert not (np.array_equal(y, y_before) and np.array_equal(t, t_before)), \
+                    (name, pname, end)
                 visible = np.max(np.abs(y - y_before)) > 1e-2 * np.max(np.abs(y_before))
                 assert ex.image.value != image or not visible, (name, pname, end)
         ex.reset()

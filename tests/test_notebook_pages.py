@@ -116,21 +116,14 @@ def test_no_visible_cell_ends_in_a_bare_comparison(path):
                 f"{path.name}: cell ends in a bare comparison:\n{source(cell)}")
 
 
-# Lines another helper owns: the explorer and animation calls are edited on
-# their branches, and formatted there.
-FOREIGN_LINES = ("step_explorer(", "animation.pendulum_animation(",
-                 "animation.quarter_car_animation(")
-
-
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
 def test_code_on_the_page_fits_the_column(path):
-    """The book's code column holds 77 characters at 1280 px, 76 inside a dropdown or a collapsed cell (measured in Chromium); 72 leaves a margin."""
+    """The book's code column holds 77 characters at 1280 px, 76 inside a
+    dropdown or a collapsed cell (measured in Chromium); 72 leaves a margin."""
     for cell in cells(path):
         if cell["cell_type"] != "code" or tags(cell) & REMOVED_TAGS:
             continue
         for line in source(cell).splitlines():
-            if line.lstrip().startswith(FOREIGN_LINES):
-                continue
             assert len(line) <= 72, f"{path.name}: {len(line)} characters: {line}"
 
 

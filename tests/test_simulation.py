@@ -325,15 +325,15 @@ def test_pendulum_explorer_stops_its_nonlinear_curve_and_says_why():
     pend = ee3002.model("pendulum")
     explorer = Explorer(pend, curves={"linearised": {}, "nonlinear": {"linear": False}})
     assert "over the top" not in explorer.numbers.value  # 1 N·m swings
-    explorer.sliders["amplitude"].value = 15.0
+    explorer.set(Tc=15.0)
     linear, nonlinear = (np.asarray(line.get_ydata(), dtype=float) for line in explorer.lines)
     stopped = pend.step(amplitude=15.0, linear=False, stop=pend.explorer_stop).stopped
     assert np.all(np.isfinite(linear))
-    np.testing.assert_array_equal(np.isnan(nonlinear), explorer.timepts > stopped)
+    np.testing.assert_array_equal(np.isnan(nonlinear), explorer.result["time"] > stopped)
     assert np.nanmax(nonlinear) < 4 * math.pi
-    assert f"over the top: it spins on, faster every turn (|theta| passed 12.6 rad at " \
-           f"t = {stopped:.3g} s; the curve stops there)" in explorer.numbers.value
-    assert explorer.axes.get_ylim()[1] <= 20  # the axis fits the two turns, not 722 rad
+    assert (f"nonlinear: over the top: it spins on, faster every turn: it stops at "
+            f"t = {stopped:.3g} s") in explorer.numbers.value
+    assert explorer.step_axes[0].get_ylim()[1] <= 20  # fits the two turns, not 722 rad
 
 
 def test_stop_is_validated():

@@ -623,8 +623,10 @@ def sentences(numbers, unit, input_unit, meaning=None):
     if kind not in ("flat", "static") and n["peak"] is not None:
         out[-1] += f"; peak {e(n['peak'], unit)} at t = {e(n['peak_time'], 's')}"
     if n.get("stop_time") is not None:
-        out[-1] += (f"; {meaning or 'the curve left its bound'}: it stops at "
-                    f"t = {e(n['stop_time'], 's')}")
+        # what the linearisation's poles say (an oscillation) is not what
+        # this nonlinear curve does: say only what it does
+        out[-1] = (f"{meaning or 'the curve left its bound'}: it stops at "
+                   f"t = {e(n['stop_time'], 's')}")
     upper = [p for p in n["poles"] if complex(p).imag >= 0]
     if upper:
         out.append("poles: s = " + ", ".join(pole_text(p) for p in upper) + " rad/s")

@@ -67,13 +67,23 @@ STATE_JS = """(el) => ({
 
 
 def parameters_that_matter(spec):
-    """Slider names that change the plotted output (always the step size)."""
+    """Slider names that change the plotted outputs: every input's step size
+    that reaches a shown output, and the parameters of those paths whose
+    step starts non-zero."""
     model = ee3002.model(spec["model"])
+    steps = {s["name"]: s["default"] for s in spec["sliders"] if s["kind"] == "step"}
     if not all(curve["linear"] for curve in spec["curves"]):
-        return set(model.parameters) | {"amplitude"}
-    g = model.transfer_function(spec["output"]["name"], spec["input"]["name"])
-    names = {n for n, p in model.parameters.items() if p.symbol in g.free_symbols}
-    return names | {"amplitude"}
+        return set(model.parameters) | set(steps)
+    names = set()
+    for output in (o["name"] for o in spec["outputs"]):
+        for name, default in steps.items():
+            g = model.transfer_function(output, name)
+            if g != 0:
+                names.add(name)
+                if default != 0:
+                    names |= {n for n, p in model.parameters.items()
+                              if p.symbol in g.free_symbols}
+    return names
 
 
 @pytest.mark.parametrize("page", EXPLORER_PAGES)
@@ -85,13 +95,16 @@ def test_every_slider_moves_the_curve_and_reset_restores(watched, site, screensh
         explorer = explorers.nth(k)
         spec = json.loads(view.page.locator(
             f"script[type='application/json']#{explorer.get_attribute('id')}-spec").text_content())
-        names = [s["name"] for s in spec["parameters"]] + ["amplitude"]
+        names = [s["name"] for s in spec["sliders"]]
         matters = parameters_that_matter(spec)
         sliders = explorer.locator("input[type=range]")
-        assert sliders.count() == len(names)
+        assert [sliders.nth(i).get_attribute("data-parameter")
+                for i in range(sliders.count())] == names
         initial = explorer.evaluate(STATE_JS)
         for i, name in enumerate(names):
             slider = sliders.nth(i)
+            if slider.is_hidden():   # Ke, while tied to Kt
+                continue
             before = explorer.evaluate(STATE_JS)
             at_end = slider.input_value() == "1000"
             # Keyboard: focus the native range input and press End.

@@ -9,8 +9,8 @@ Every page of the built book, in Debian's Chromium:
   boxes that may scroll inside themselves are display formulas;
 * no visible cell output is a bare ``True``/``False`` or a tuple or list of them.
 
-The explorer widgets are left out: their layout belongs to the explorer and
-is tested with it. Screenshots of every page, light and dark, go to
+The explorers are left out: their layout is tested with them
+(tests/browser/test_explorer_book.py). Screenshots of every page, light and dark, go to
 test-artifacts/screenshots (git-ignored).
 """
 
@@ -68,19 +68,6 @@ BOOLEANS_JS = """() => {
     .filter(text => bare.test(text));
 }"""
 
-# Code lines owned by other helpers (the explorer and the animation calls are
-# edited on their branches); their cells are left to them.
-FOREIGN_CODE = ("step_explorer(", "animation.pendulum_animation(",
-                "animation.quarter_car_animation(")
-# Pages whose code blocks belong to another helper (the instructor guide).
-FOREIGN_PAGES = {"book/instructor-guide.html"}
-# At 360 px, code lines (up to 72 characters) and tables of four or five columns
-# cannot fit a 320 px column: they need a stylesheet (code that wraps below
-# 600 px, tables that scroll in their own box or stack) that the theme's
-# configuration holds, outside these pages. Until then this part fails.
-NARROW_REASON = ("needs CSS: pre-wrap for code and a scroll box for tables below "
-                 "600 px (theme stylesheet, _config.yml)")
-
 DARK_JS = """() => { document.documentElement.dataset.theme = 'dark';
                     document.documentElement.dataset.mode = 'dark'; }"""
 
@@ -109,17 +96,10 @@ def measure_and_keep(watched, site, screenshot, page, width):
     return state
 
 
-def own(blocks):
-    return [b for b in blocks if not (b["kind"] == "code" and b["text"].startswith(FOREIGN_CODE))]
-
-
-@pytest.mark.parametrize("page", [
-    pytest.param(p, marks=pytest.mark.xfail(reason="the instructor guide's code blocks "
-                                            "belong to the instructor helper"))
-    if p in FOREIGN_PAGES else p for p in PAGES])
+@pytest.mark.parametrize("page", PAGES)
 def test_nothing_is_wider_than_its_column_at_1280_px(watched, site, screenshot, page):
     state = measure_and_keep(watched, site, screenshot, page, 1280)
-    wide = [b for b in own(state["found"]) if b["past"] > 1 or b["scrolls"] or b["clipped"]]
+    wide = [b for b in state["found"] if b["past"] > 1 or b["scrolls"] or b["clipped"]]
     assert not wide, f"{page} at 1280 px, blocks wider than the column:\n{describe(wide)}"
 
 
@@ -132,14 +112,7 @@ def test_the_page_never_scrolls_sideways_at_360_px(watched, site, screenshot, pa
     assert not wide, f"{page} at 360 px, figures wider than the column:\n{describe(wide)}"
 
 
-# Pages with neither code nor tables already pass (measured 2026-12-15).
-FITS_AT_360 = {"index.html", "book/intro.html", "book/advanced-models.html"}
-
-
-@pytest.mark.parametrize("page", [
-    p if p in FITS_AT_360 else
-    pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=NARROW_REASON))
-    for p in PAGES])
+@pytest.mark.parametrize("page", PAGES)
 def test_only_display_formulas_scroll_at_360_px(watched, site, page):
     view = open_page(watched, site, page, 360)
     state = view.page.evaluate(BLOCKS_JS)

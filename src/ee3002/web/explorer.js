@@ -650,7 +650,7 @@
     } else if (kind === "unstable") out.push("unstable: a pole in the right half plane, the response grows without bound");
     else if (kind === "saturates") out.push(`saturates: reaches the ${e(n.steady_state, unit)} rail at t = ${e(n.saturation_time, "s")} and stays there`);
     if (kind !== "flat" && kind !== "static" && n.peak !== null) out[out.length - 1] += `; peak ${e(n.peak, unit)} at t = ${e(n.peak_time, "s")}`;
-    if (n.stop_time !== null && n.stop_time !== undefined) out[out.length - 1] += `; ${meaning || "the curve left its bound"}: it stops at t = ${e(n.stop_time, "s")}`;
+    if (n.stop_time !== null && n.stop_time !== undefined) out[out.length - 1] = `${meaning || "the curve left its bound"}: it stops at t = ${e(n.stop_time, "s")}`;
     const upper = n.poles.filter(p => p[1] >= 0);
     out.push(upper.length ? "poles: s = " + upper.map(poleText).join(", ") + " rad/s" : "no poles");
     const zeros = n.zeros.filter(p => p[1] >= 0);
