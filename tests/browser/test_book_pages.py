@@ -105,6 +105,9 @@ def test_every_slider_moves_the_curve_and_reset_restores(watched, site, screensh
             slider = sliders.nth(i)
             if slider.is_hidden():   # Ke, while tied to Kt
                 continue
+            # from the defaults: after other sliders' extremes a response can
+            # already sit on a rail (the integrator at the smallest R C)
+            explorer.get_by_role("button", name="Reset").click()
             before = explorer.evaluate(STATE_JS)
             at_end = slider.input_value() == "1000"
             # Keyboard: focus the native range input and press End.

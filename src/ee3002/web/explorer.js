@@ -826,7 +826,7 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       if (!t) {
         const text = doc.createTextNode("");
         t = {line: el(doc, "line", {class: "ee-grid", x1: 0, x2: 0, y1: 0, y2: 0}, [], SVG),
-          label: el(doc, "text", axis === "x" ? {"text-anchor": "middle"} : {"text-anchor": "end"}, [text], SVG), text, at: null};
+          label: el(doc, "text", {x: 0, y: 0, "text-anchor": axis === "x" ? "middle" : "end"}, [text], SVG), text, at: null};
         ticks[axis].push(t);
         g.append(t.line, t.label);
       }
