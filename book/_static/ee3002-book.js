@@ -27,4 +27,6 @@
   });
   if (document.readyState === "complete") update();
   else window.addEventListener("load", update);
+  // the formulas' web fonts can arrive after load and widen a formula
+  if (document.fonts && document.fonts.ready) document.fonts.ready.then(update);
 })();

@@ -41,6 +41,13 @@ def load(watched, site, page, **context):
     view = watched(site, **context)
     response = view.page.goto(f"{site}/{page}", wait_until="networkidle")
     assert response.ok, f"{page}: HTTP {response.status}"
+    # a page is what a reader meets once it has settled: web fonts loaded
+    # (they widen formulas, which the page's script then makes focusable)
+    # and the theme's colour mode applied
+    view.page.evaluate("async () => { await document.fonts.ready; "
+                       "await new Promise(r => requestAnimationFrame(() => "
+                       "requestAnimationFrame(r))); }")
+    view.page.wait_for_timeout(500)
     return view
 
 
