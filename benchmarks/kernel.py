@@ -102,6 +102,9 @@ def naive_move(model, explorer):
                             [float(c) for c in sp.Poly(den, s).all_coeffs()])
         response = control.step_response(system, T=timepts)
         ys.append(amplitude * np.asarray(response.outputs, dtype=float))
+    rails = explorer.description["rails"].get(explorer.output)
+    if rails:   # the op-amps' supply rails clip the explorer's curve: clip these the same
+        ys = [np.clip(y, *rails) for y in ys]
     computed = time.perf_counter()
     figure = plt.figure(figsize=(7.0, 3.6), dpi=96)
     for label, y in zip(explorer.curves, ys):
