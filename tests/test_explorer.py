@@ -225,3 +225,24 @@ def test_nonlinear_curve_stops_over_the_top_and_says_so():
     assert numbers["stop_time"] == stopped and numbers["peak"] is None
     assert "over the top: it spins on, faster every turn: it stops at" in ex.numbers.value
     assert np.all(np.isfinite(ex.result["y"][0][0]))
+
+
+@pytest.mark.parametrize("name, moves", [
+    ("dc_motor", [{"Jm": 0.05}, {"b": 0.5}, {"Ra": 40.0}, {"Jm": 0.01}, {"b": 0.1}]),
+    ("bridged_tee", [{"R1": 1e5}, {"C2": 1e-6}, {"R1": 1e4}, {"vi": 0.0}, {"vi": 2.0}]),
+    ("cruise_control", [{"m": 2000.0}, {"b": 5.0}, {"m": 1000.0}, {"b": 50.0}]),
+])
+def test_layered_redraw_gives_the_pixels_of_a_fresh_draw(name, moves):
+    # Each update redraws only what changed over cached layers (ticks per set
+    # of limits, the static frame); the picture must be the one a new
+    # explorer draws from scratch at the same values.
+    import io
+
+    ex = step_explorer(name, views=("step", "poles", "bode"))
+    for move in moves:
+        ex.set(**move)
+        fresh = step_explorer(name, views=("step", "poles", "bode"))
+        fresh.set(**ex.values)
+        ours, theirs = (plt.imread(io.BytesIO(e.image.value)) for e in (ex, fresh))
+        assert ours.shape == theirs.shape
+        assert np.array_equal(ours, theirs), f"{name} after {move}"

@@ -32,6 +32,7 @@ COLOURS = ("#1f77b4", "#d95f02", "#2ca02c", "#9467bd")
 DASHES = ("-", "--", ":", "-.")
 #: Rendered axis layers kept per explorer, by axis limits (about 1 MB each).
 AXIS_LAYERS = 8
+WIDEST_TICK = "\u22121000"   # what the layout leaves room for left of a plot
 
 
 def parameter_values(description, values):
@@ -419,6 +420,8 @@ class Explorer:
                 ax.set_xlabel("ω [rad/s]")
                 ax.set_ylabel(label)
                 ax.grid(True, alpha=0.3, which="both")
+            # phase ticks on multiples of 15°, 45° or 90°, as Bode plots are read
+            phase.yaxis.set_major_locator(MaxNLocator(nbins=6, steps=[1, 1.5, 3, 4.5, 9, 10]))
             self.bode_axes = (mag, phase)
             self.bode_lines = (mag.plot([1, 10], [0, 0], color=COLOURS[0])[0],
                                phase.plot([1, 10], [0, 0], color=COLOURS[0])[0])
@@ -535,6 +538,39 @@ class Explorer:
                  Bbox.intersection(Bbox.union([boxes[k] for k in g]), fig) or fig)
                 for g in groups]
 
+    def _lay_out(self, canvas):
+        """The constrained layout, once, then frozen with the axis labels
+        pinned where it put them; returns :meth:`_groups`.
+
+        Layout and groups are made with every tick label as wide as a plot
+        can show (``WIDEST_TICK``: values are scaled to a prefix, so at most
+        four digits and a sign): no later tick label reaches an axis label,
+        or reaches past the region that its group's layer restores (where a
+        sliver of it would stay behind).  Pinning the labels spares
+        matplotlib from measuring every tick label of an axis and its
+        siblings to place them at each redraw: an axis with its tick labels
+        draws in about half the time (dc_motor, every view: 20 to 10 ms a
+        step axis, 15 to 8 ms a Bode axis, median of 9 draws, measured on
+        the 2-core machine).
+        """
+        from matplotlib.ticker import FuncFormatter
+
+        widest = FuncFormatter(lambda value, position: WIDEST_TICK)
+        axes = list(self.step_axes) + list(self.bode_axes or ())
+        kept = [(axis, axis.get_major_formatter())
+                for ax in axes for axis in (ax.xaxis, ax.yaxis)]
+        for axis, _ in kept:
+            axis.set_major_formatter(widest)
+        canvas.draw()
+        self.figure.set_layout_engine("none")  # the layout stays put
+        groups = self._groups(canvas.get_renderer())
+        for axis, formatter in kept:
+            axis.set_major_formatter(formatter)
+            label = axis.label                  # where that draw put it
+            at = label.get_transform().transform(label.get_position())
+            axis.set_label_coords(*axis.axes.transAxes.inverted().transform(at))
+        return groups
+
     def _axis_artists(self, ax):
         if ax is self.pz_axes:
             return list(getattr(self, "_pz_rings", []))
@@ -546,10 +582,8 @@ class Explorer:
         canvas = self._canvas
         if canvas is None:
             canvas = self._canvas = FigureCanvasAgg(self.figure)
-            canvas.draw()
-            self.figure.set_layout_engine("none")  # the layout stays put
+            self._group_list = self._lay_out(canvas)
             self._static = None
-            self._group_list = self._groups(canvas.get_renderer())
             self._layers = [{} for _ in self._group_list]
         lines, axis_artists, spines = self._dynamic()
         if self._static is None:
