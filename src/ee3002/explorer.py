@@ -22,6 +22,7 @@ import zlib
 import numpy as np
 
 from ee3002 import explorer_description as desc
+from ee3002.blas import single_threaded
 from ee3002.explorer_description import slider_positions, split_curve  # noqa: F401 (API)
 from ee3002.metrics import key_numbers
 
@@ -58,6 +59,7 @@ def parameter_values(description, values):
     return params
 
 
+@single_threaded
 def evaluate(model, description, values, span=None):
     """Every curve, output and key number of an explorer at given values.
 

@@ -19,6 +19,7 @@ import sympy as sp
 
 from ee3002 import derive
 from ee3002 import printing
+from ee3002.blas import single_threaded
 from ee3002.expm import step_samples
 from ee3002.printing import latex
 
@@ -510,6 +511,7 @@ class Model:
             raise ValueError(f"t_final = {t_final!r} s must be finite and > 0 s")
         return np.linspace(0.0, t_final, N_TIMEPTS)
 
+    @single_threaded
     def step(self, timepts=None, t_final=None, output=None, input=None, amplitude=1.0,
              linear=True, stop=None, **params):
         """Step response from rest.
