@@ -1,11 +1,14 @@
 """Run the ee3002 benchmarks and write the results table.
 
-    python benchmarks/run.py                 # everything (./dev bench); ~7 min
+    python benchmarks/run.py                 # everything (./dev bench); ~12 min
     python benchmarks/run.py --only kernel   # one part, printed, results.md untouched
     python benchmarks/run.py --only nonlinear
+    python benchmarks/run.py --only lab      # JupyterLab key press → figure; ~5 min
 
 Parts, in the order they run: ``derive`` (first derivation, cold
-processes), ``kernel`` (JupyterLab slider updates), ``book`` (clean build
+processes), ``kernel`` (JupyterLab slider updates), ``lab`` (a slider key
+press in a real JupyterLab, Chromium and kernel, to the updated figure in the
+page), ``book`` (clean build
 and cached rebuild in a copy of the working tree), ``inpage`` (in-page
 explorer updates in Chromium), ``weight`` (page weight in Chromium) and
 ``nonlinear`` (the nonlinear pendulum: first step, moves, slider corners) and
@@ -33,7 +36,7 @@ sys.path.insert(0, str(HERE))
 
 import machine
 
-PARTS = ("derive", "kernel", "book", "inpage", "weight", "nonlinear", "lighthouse")
+PARTS = ("derive", "kernel", "lab", "book", "inpage", "weight", "nonlinear", "lighthouse")
 TITLES = {
     "1": "Kernel-side slider update (JupyterLab)",
     "2": "In-page explorer update (static book, headless Chromium)",
@@ -42,6 +45,7 @@ TITLES = {
     "5": "Page weight",
     "6": "Nonlinear pendulum (kernel)",
     "7": "Lighthouse on a phone (served compressed)",
+    "8": "JupyterLab key press to the updated figure (real kernel, headless Chromium)",
 }
 
 
@@ -59,6 +63,10 @@ def run_part(name, args):
         import kernel
 
         return kernel.run(log=_log, count=args.moves)
+    if name == "lab":
+        import lab
+
+        return lab.run(log=_log)
     if name == "book":
         import book
 
@@ -128,6 +136,10 @@ def _what(section):
         import lighthouse
 
         module = lighthouse
+    elif section == "8":
+        import lab
+
+        module = lab
     elif module is None:
         import weight
 
