@@ -177,6 +177,12 @@ def test_words_use_symbols_and_si_prefixes():
     assert "direct feed-through" in tee.numbers.value and "rise time (10" not in tee.numbers.value
     summer = step_explorer("opamp_summer")
     assert "static gain" in summer.numbers.value and "settling time (2" not in summer.numbers.value
+    # the current peaks (τ = 688 ns) long before the first 200 µs sample:
+    # the words do not claim a peak time the samples cannot give
+    current = step_explorer("dc_motor", outputs="ia")
+    assert current.key_numbers["peak_time"] == pytest.approx(current.key_numbers["t_final"] / 1000)
+    assert "within the first sample interval (t ≤ 200 µs)" in current.numbers.value
+    assert "peak 35.8 rad/s at t = 200 ms" in motor.numbers.value
 
 
 def test_time_window_rules():

@@ -621,7 +621,13 @@ def sentences(numbers, unit, input_unit, meaning=None):
         out.append(f"saturates: reaches the {e(n['steady_state'], unit)} rail at "
                    f"t = {e(n['saturation_time'], 's')} and stays there")
     if kind not in ("flat", "static") and n["peak"] is not None:
-        out[-1] += f"; peak {e(n['peak'], unit)} at t = {e(n['peak_time'], 's')}"
+        dt = n["t_final"] / (N_POINTS - 1)
+        if 0 < n["peak_time"] <= dt * (1 + 1e-9):
+            # a peak faster than the grid (the motor's current, τ = 688 ns on a
+            # 200 µs grid): the samples do not say when within the interval
+            out[-1] += f"; peak {e(n['peak'], unit)} within the first sample interval (t ≤ {e(dt, 's')})"
+        else:
+            out[-1] += f"; peak {e(n['peak'], unit)} at t = {e(n['peak_time'], 's')}"
     if n.get("stop_time") is not None:
         # what the linearisation's poles say (an oscillation) is not what
         # this nonlinear curve does: say only what it does

@@ -649,7 +649,12 @@
       out.push(`oscillates without decaying (poles on the jω axis) at ${e(n.frequency, "rad/s")} (${e(n.frequency / (2 * Math.PI), "Hz")})`);
     } else if (kind === "unstable") out.push("unstable: a pole in the right half plane, the response grows without bound");
     else if (kind === "saturates") out.push(`saturates: reaches the ${e(n.steady_state, unit)} rail at t = ${e(n.saturation_time, "s")} and stays there`);
-    if (kind !== "flat" && kind !== "static" && n.peak !== null) out[out.length - 1] += `; peak ${e(n.peak, unit)} at t = ${e(n.peak_time, "s")}`;
+    if (kind !== "flat" && kind !== "static" && n.peak !== null) {
+      const dt = n.t_final / 1000;  // a peak faster than the grid: not when within it
+      out[out.length - 1] += n.peak_time > 0 && n.peak_time <= dt * (1 + 1e-9)
+        ? `; peak ${e(n.peak, unit)} within the first sample interval (t ≤ ${e(dt, "s")})`
+        : `; peak ${e(n.peak, unit)} at t = ${e(n.peak_time, "s")}`;
+    }
     if (n.stop_time !== null && n.stop_time !== undefined) out[out.length - 1] = `${meaning || "the curve left its bound"}: it stops at t = ${e(n.stop_time, "s")}`;
     const upper = n.poles.filter(p => p[1] >= 0);
     out.push(upper.length ? "poles: s = " + upper.map(poleText).join(", ") + " rad/s" : "no poles");
