@@ -58,6 +58,7 @@ sphinx:
     - sphinx_exercise
   local_extensions:
     ee3002_book: book/_ext
+    ee3002_figures: book/_ext   # a figure's alt text from its SVG <title>
   config:
     html_static_path: ["book/_static"]
     # Template overrides: lighter <head> scripts, an accessible search button.

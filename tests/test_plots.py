@@ -12,7 +12,7 @@ def test_step_figure_axes_are_typeset_and_prefixed():
     ax = fig.axes[0]
     assert ax.get_xlabel() == "time $t$ [ms]"
     assert ax.get_ylabel() == r"$\theta_{2}$ [µrad]"
-    assert "$M_{c}$" in ax.get_title() and "1.00 mN·m" in ax.get_title()
+    assert "$M_{c}$" in ax.get_title() and "1 mN·m" in ax.get_title()
     t = ax.lines[0].get_xdata()
     assert 2.0 <= t[-1] < 2.002               # 2e-3 s shown as 2 ms (grid: dt a power of 2)
     assert ax.get_xlim() == (0.0, 2.0)

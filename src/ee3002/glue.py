@@ -8,7 +8,10 @@ and damping) from python-control (``poles``, ``dcgain``, ``step_info``,
 (SI prefixes: ``12.5 ms``, ``1.45 MΩ``) and glues it with myst-nb's
 ``glue`` under ``<prefix>_<key>``, so the book writes
 ``{glue:text}`car_settling_time``` and the number is always the
-computation's.  The same numbers are returned, and display as a small
+computation's.  Each number is the explorer's (:func:`ee3002.metrics.key_numbers`,
+:func:`ee3002.metrics.modes`) and each format too
+(:func:`ee3002.explorer_description.engineering` and ``plain``): the page's
+sentence, its explorer's readout and its caption cannot disagree.  The same numbers are returned, and display as a small
 table, so the notebook still reads in JupyterLab, where glue roles are not
 rendered.
 
@@ -16,7 +19,7 @@ rendered.
 >>> from ee3002 import glue
 >>> n = glue.numbers("car", ee3002.model("cruise_control"), glue=False)
 >>> n["time_constant"].text, n["final"].text, n["settling_time"].text
-('20.0 s', '10.0 m/s', '78.2 s')
+('20 s', '10 m/s', '78.2 s')
 """
 
 from __future__ import annotations
@@ -26,61 +29,58 @@ from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["Quantity", "Numbers", "numbers", "number", "si", "SETTLING_BAND"]
+__all__ = ["Quantity", "Numbers", "numbers", "number", "si", "text", "SETTLING_BAND"]
 
-#: Settling band of :func:`numbers`: 2 % of the final value.
-SETTLING_BAND = 0.02
+from ee3002.metrics import SETTLING_BAND  # noqa: E402  (2 % of the final value)
 
 #: Units that take an SI prefix (``12.5 ms``); others print as plain numbers.
 _PREFIXED = {"s", "V", "A", "N", "N·m", "Ω", "F", "H", "Hz", "m", "W", "rad"}
 _PREFIXES = [(1e-12, "p"), (1e-9, "n"), (1e-6, "µ"), (1e-3, "m"), (1.0, ""), (1e3, "k"),
              (1e6, "M"), (1e9, "G")]
-_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
 
 
 def number(x, digits=3):
-    """A number with `digits` significant digits, a typographic minus, and
-    ``× 10ⁿ`` outside 1e-3 to 1e5.
+    """A plain number as the explorer prints it: 3 significant digits, a
+    typographic minus, ``·10ⁿ`` outside 0.001 to 99 999
+    (:func:`ee3002.explorer_description.plain`).
 
     Parameters
     ----------
     x : float
     digits : int, optional
+        Significant digits; only 3 is supported (the explorer's).
 
     Returns
     -------
     str
 
+    Raises
+    ------
+    ValueError
+        For `digits` other than 3.
+
     Examples
     --------
     >>> number(-0.05), number(25092.08), number(1.45e6), number(0.0), number(float("inf"))
-    ('−0.05', '25 100', '1.45 × 10⁶', '0', '∞')
+    ('−0.05', '25100', '1.45·10⁶', '0', '∞')
     """
+    from ee3002.explorer_description import plain
+
+    if digits != 3:
+        raise ValueError(f"digits = {digits!r}: number() prints 3 significant digits, "
+                         "as the explorer does; use si(value, unit, digits) for others")
     x = float(x)
     if math.isinf(x):
         return "−∞" if x < 0 else "∞"
     if math.isnan(x):
         return "undefined"
-    if x == 0:
-        return "0"
-    x = float(f"{x:.{digits}g}")
-    exponent = math.floor(math.log10(abs(x)))
-    sign = "−" if x < 0 else ""
-    if -3 <= exponent < 5:
-        decimals = max(0, digits - 1 - exponent)
-        text = f"{abs(x):.{decimals}f}"
-        if "." in text:
-            text = text.rstrip("0").rstrip(".")
-        whole, _, frac = text.partition(".")
-        if len(whole) > 4:
-            whole = f"{int(whole):,}".replace(",", " ")
-        return sign + whole + ("." + frac if frac else "")
-    mantissa = x / 10**exponent
-    return f"{number(mantissa, digits)} × 10{str(exponent).translate(_SUPERSCRIPT)}"
+    return plain(x)
 
 
 def si(value, unit, digits=3):
-    """A value with its unit, SI-prefixed where the unit takes one.
+    """A value with its unit, SI-prefixed as the explorer prints it
+    (:func:`ee3002.explorer_description.engineering`).
 
     Parameters
     ----------
@@ -89,39 +89,71 @@ def si(value, unit, digits=3):
     unit : str
         E.g. ``"s"``, ``"N·m"``, ``"rad/s"``; empty for a pure number.
     digits : int, optional
-        Significant digits.
+        Significant digits (at least 1).
 
     Returns
     -------
     str
 
+    Raises
+    ------
+    ValueError
+        For `digits` below 1.
+
     Examples
     --------
     >>> si(0.0125, "s"), si(1e-3, "N·m"), si(4.7e-10, "F"), si(3.0, "rad/s"), si(12, "")
-    ('12.5 ms', '1.00 mN·m', '470 pF', '3.00 rad/s', '12.0')
+    ('12.5 ms', '1 mN·m', '470 pF', '3 rad/s', '12')
     """
-    value = float(value)
-    if unit in _PREFIXED and math.isfinite(value) and value != 0:
-        for factor, prefix in reversed(_PREFIXES):
-            if abs(value) >= factor * (1 - 0.5 * 10 ** -digits):
-                break
-        scaled = value / factor
-        return f"{_fixed(scaled, digits)} {prefix}{unit}"
-    text = _fixed(value, digits) if math.isfinite(value) and (
-        value == 0 or 1e-3 <= abs(value) < 1e5) else number(value, digits)
-    return f"{text} {unit}" if unit else text
+    from ee3002.explorer_description import engineering
+
+    if not (isinstance(digits, int) and digits >= 1):
+        raise ValueError(f"digits = {digits!r} must be an integer >= 1 (significant digits)")
+    return engineering(value, unit, digits)
 
 
-def _fixed(x, digits):
-    """`digits` significant digits, trailing zeros kept (``1.00``)."""
-    if x == 0:
-        return "0"
-    exponent = math.floor(math.log10(abs(x)))
-    decimals = max(0, digits - 1 - exponent)
-    text = f"{x:.{decimals}f}"
-    if float(text) != 0 and math.floor(math.log10(abs(float(text)))) > exponent:
-        text = f"{x:.{max(0, decimals - 1)}f}"    # 9.996 -> 10.0, not 10.00
-    return text.replace("-", "−")
+def text(name, value, unit="", digits=3, glue=True):
+    """Format one computed value, glue it under `name` and return the text.
+
+    For a caption's or a sentence's number that :func:`numbers` does not
+    compute (a value read off a simulation, a formula's result).
+
+    Parameters
+    ----------
+    name : str
+        Glue name, a Python identifier, e.g. ``"pend_period"``.
+    value : float
+        In `unit`.
+    unit : str, optional
+        As for :func:`si`.
+    digits : int, optional
+        Significant digits.
+    glue : bool, optional
+        ``False`` only formats (outside a notebook, in tests).
+
+    Returns
+    -------
+    str
+        ``si(value, unit, digits)``, also glued (not displayed).
+
+    Raises
+    ------
+    ValueError
+        For a `name` that is not an identifier.
+
+    Examples
+    --------
+    >>> text("pend_period", 2.006, "s", glue=False)
+    '2.01 s'
+    """
+    if not (isinstance(name, str) and name.isidentifier()):
+        raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'pend_period'")
+    result = si(value, unit, digits)
+    if glue:
+        from myst_nb import glue as myst_glue
+
+        myst_glue(name, result, display=False)
+    return result
 
 
 class Quantity(NamedTuple):
@@ -147,14 +179,21 @@ class Numbers(dict):
 
 
 def _pole_text(poles, unit="1/s"):
+    """The upper poles as the explorer writes them (``"−2.12 ± 7.61j"``),
+    a repeated one with its multiplicity."""
+    from ee3002.explorer_description import plain
     from ee3002.plots import _groups
 
     parts = []
     for p, n in _groups(poles):
-        if p.imag > 0:
+        if p.imag < 0:
             continue
-        text = number(p.real) if abs(p.imag) < 1e-12 * max(1, abs(p)) else \
-            f"{number(p.real)} ± j{number(abs(p.imag))}"
+        if abs(p.imag) < 1e-12 * max(1, abs(p)):
+            text = plain(p.real)
+        elif abs(p.real) < 1e-12 * abs(p):
+            text = f"±{plain(abs(p.imag))}j"
+        else:
+            text = f"{plain(p.real)} ± {plain(abs(p.imag))}j"
         parts.append(text + (f" (×{n})" if n > 1 else ""))
     return ", ".join(parts) + f" {unit}" if parts else "none"
 
@@ -183,23 +222,23 @@ def numbers(name_prefix, model, output=None, input=None, amplitude=None, glue=Tr
     Numbers
         ``{key: Quantity}``.  Always: ``poles`` (complex array, unit
         1/s), ``dc_gain`` (output unit per input unit; ``inf`` for an
-        integrator), ``amplitude``, ``peak`` and ``peak_time`` (the first
-        largest ``|y|`` over ``model.t_final``, in the output's unit and
-        s).  For a
-        stable response with a finite DC gain also ``final``,
-        ``overshoot`` [%], ``rise_time`` (10–90 %) and ``settling_time``
-        (2 % band) [s], from :func:`control.step_info`.  With a real
-        slowest pole ``time_constant`` [s]; with a complex one
-        ``natural_frequency`` [rad/s] and ``damping_ratio`` of the
-        slowest complex pair (:func:`control.damp`).
+        integrator), ``amplitude``, ``peak`` and ``peak_time`` (the sample
+        farthest from zero over ``model.t_final``, in the output's unit
+        and s).  For a response that settles also ``final`` (final value
+        theorem), ``overshoot`` [%], ``rise_time`` (10–90 %) and
+        ``settling_time`` (2 % band) [s].  With a real slowest pole
+        ``time_constant`` [s]; with a complex pair ``natural_frequency``
+        [rad/s] and ``damping_ratio`` of the pair closest to the imaginary
+        axis.  Every number is :func:`ee3002.metrics.key_numbers`' or
+        :func:`ee3002.metrics.modes`' on the exact step response, the
+        explorer's own definitions.
 
     Raises
     ------
     ValueError
         For an unknown signal or parameter, or a bad `name_prefix`.
     """
-    import control
-
+    from ee3002.metrics import key_numbers, modes
     from ee3002.plots import step_timepts
 
     if not (isinstance(name_prefix, str) and name_prefix.isidentifier()):
@@ -210,49 +249,42 @@ def numbers(name_prefix, model, output=None, input=None, amplitude=None, glue=Tr
     amplitude = float(model.step_amplitude if amplitude is None else amplitude)
     out_unit, in_unit = model.signals[output].unit, model.signals[input].unit
     g = model.tf(output, input, **params)
+    timepts = step_timepts(model, min_points=10001, **params)
+    resp = model.step(timepts=timepts, output=output, input=input, amplitude=amplitude,
+                      **params)
+    key = key_numbers(timepts, np.asarray(resp.outputs, dtype=float), [(input, g)],
+                      {input: amplitude})
     poles = np.asarray(g.poles())
     result = Numbers()
     result.prefix = name_prefix
     result["poles"] = Quantity(poles, "1/s", _pole_text(poles))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        dc = complex(np.squeeze(control.dcgain(g)))
-    dc = dc.real if abs(dc.imag) < 1e-12 * max(1.0, abs(dc.real)) else float("nan")
     gain_unit = f"{out_unit}/{in_unit}" if in_unit else out_unit
-    dc_finite = math.isfinite(dc) and abs(dc) < 1e300
-    result["dc_gain"] = Quantity(dc if dc_finite else math.inf, gain_unit,
-                                 f"{number(dc)} {gain_unit}" if dc_finite else "∞")
+    dc = key["dc_gain"]
+    result["dc_gain"] = Quantity(dc if dc is not None else math.inf, gain_unit,
+                                 f"{number(dc)} {gain_unit}" if dc is not None else "∞")
     result["amplitude"] = Quantity(amplitude, in_unit, si(amplitude, in_unit))
-    timepts = step_timepts(model, min_points=10001, **params)
-    resp = model.step(timepts=timepts, output=output, input=input, amplitude=amplitude,
-                      **params)
-    y = np.asarray(resp.outputs, dtype=float)
-    # the first sample within 1e-6 of the largest |y| (an undamped response
-    # repeats its peak: the first one is the one pages quote)
-    k = int(np.argmax(np.abs(y) >= (1 - 1e-6) * np.max(np.abs(y))))
-    result["peak"] = Quantity(float(y[k]), out_unit, si(y[k], out_unit))
-    result["peak_time"] = Quantity(float(timepts[k]), "s", si(timepts[k], "s"))
-    stable = poles.size == 0 or bool(np.all(poles.real < 0))
-    if stable and dc_finite:
-        final = amplitude * dc
-        info = control.step_info(y, timepts, yfinal=final, SettlingTimeThreshold=SETTLING_BAND)
+    result["peak"] = Quantity(key["peak"], out_unit, si(key["peak"], out_unit))
+    result["peak_time"] = Quantity(key["peak_time"], "s", si(key["peak_time"], "s"))
+    if key["behaviour"] == "settles" and key["steady_state"] is not None:
+        final = key["steady_state"]
         result["final"] = Quantity(final, out_unit, si(final, out_unit))
-        result["overshoot"] = Quantity(float(info["Overshoot"]), "%",
-                                       f"{_fixed(info['Overshoot'], 3)} %"
-                                       if info["Overshoot"] > 0 else "0 %")
-        for key, name in (("rise_time", "RiseTime"), ("settling_time", "SettlingTime")):
-            result[key] = Quantity(float(info[name]), "s", si(info[name], "s"))
-    moving = poles[np.abs(poles) > 0]
-    if moving.size:
-        slowest = moving[np.argmin(np.abs(moving.real) + 1e-300 * np.abs(moving))]
-        complex_poles = moving[np.abs(moving.imag) > 1e-12 * np.abs(moving)]
-        if abs(slowest.imag) <= 1e-12 * abs(slowest) and slowest.real < 0:
-            tau = -1.0 / slowest.real
-            result["time_constant"] = Quantity(tau, "s", si(tau, "s"))
-        if complex_poles.size:
-            pair = complex_poles[np.argmin(np.abs(complex_poles.real))]
-            wn, zeta = abs(pair), -pair.real / abs(pair)
-            result["natural_frequency"] = Quantity(wn, "rad/s", si(wn, "rad/s"))
-            result["damping_ratio"] = Quantity(zeta, "", _fixed(zeta, 3))
+        if key["overshoot"] is not None:
+            result["overshoot"] = Quantity(key["overshoot"], "%", f"{si(key['overshoot'], '')} %")
+        for name in ("rise_time", "settling_time"):
+            if key[name] is not None:
+                result[name] = Quantity(key[name], "s", si(key[name], "s"))
+    moving = [m for m in modes(poles) if "tau" in m or "wn" in m]
+    if moving:
+        # the slowest mode: the pole closest to the imaginary axis
+        slowest = min(moving, key=lambda m: abs(m["pole"].real))
+        if "tau" in slowest and slowest["pole"].real < 0:
+            result["time_constant"] = Quantity(slowest["tau"], "s", si(slowest["tau"], "s"))
+        pairs = [m for m in moving if "wn" in m]
+        if pairs:
+            pair = min(pairs, key=lambda m: abs(m["pole"].real))
+            result["natural_frequency"] = Quantity(pair["wn"], "rad/s",
+                                                   si(pair["wn"], "rad/s"))
+            result["damping_ratio"] = Quantity(pair["zeta"], "", si(pair["zeta"], ""))
     if glue:
         from myst_nb import glue as myst_glue
 

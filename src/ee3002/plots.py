@@ -27,7 +27,35 @@ class SVGFigure(_Figure):
     ``image/svg+xml`` to ``image/png``) show instead: vector graphics stay
     sharp at any width, a 360 px phone included.  The SVG has an opaque
     white background, a light card on a dark page.
+
+    The figure's alt text travels inside the SVG as its ``<title>`` (the
+    book's ``ee3002_figures`` extension makes it the image's ``alt``):
+    the figure's label (``fig.set_label``) when one is set, as drawings,
+    block diagrams and pole-zero maps do; otherwise, for a figure made by
+    :func:`new_figure`, a description of its curves computed at display
+    time (:func:`ee3002.alt.describe`), so a curve added after the figure
+    was made is described too.
     """
+
+    #: Describe the curves in the alt text when no label is set.
+    describe_curves = False
+
+    def alt_text(self):
+        """The figure's alt text.
+
+        Returns
+        -------
+        str
+            The label if set, else (``describe_curves``) the computed
+            description of the curves, else ``""``.
+        """
+        if self.get_label():
+            return self.get_label()
+        if self.describe_curves:
+            from ee3002.alt import describe
+
+            return describe(self)
+        return ""
 
     def to_svg(self):
         """The figure as SVG text (white background, no date stamp).
@@ -44,7 +72,17 @@ class SVGFigure(_Figure):
         # Computer Modern maths, like the page's MathJax
         with matplotlib.rc_context({"mathtext.fontset": "cm", "svg.hashsalt": "ee3002"}):
             self.savefig(buf, format="svg", facecolor="white", metadata={"Date": None})
-        return buf.getvalue()
+        svg = buf.getvalue()
+        alt = self.alt_text()
+        if alt:
+            from xml.sax.saxutils import escape
+
+            # the first child of the root <svg>: the SVG's accessible name
+            head, sep, rest = svg.partition("<svg ")
+            tag_end = rest.index(">") + 1
+            svg = (head + sep + rest[:tag_end] + f"\n <title>{escape(alt)}</title>"
+                   + rest[tag_end:])
+        return svg
 
     def _repr_svg_(self):
         return self.to_svg()
@@ -65,7 +103,9 @@ def new_figure(width=6.4, height=3.4, **kwargs):
     -------
     SVGFigure
     """
-    return SVGFigure(figsize=(width, height), dpi=96, **{"layout": "constrained", **kwargs})
+    fig = SVGFigure(figsize=(width, height), dpi=96, **{"layout": "constrained", **kwargs})
+    fig.describe_curves = True
+    return fig
 
 
 def _figure(width=6.4, height=3.4):
@@ -395,6 +435,9 @@ def pole_zero_figure(model, output=None, input=None, **params):
                  f"{_transform_tex(model, g.output_labels[0], g.input_labels[0])}")
     style_axes(ax)
     ax.legend(loc="best", fontsize=FONT_SIZE - 2)
+    from ee3002.alt import pole_zero_text
+
+    fig.set_label(pole_zero_text(poles, zeros))
     return fig
 
 
