@@ -156,12 +156,13 @@ def road_figure(model, roads=("step", "bump"), t_final=None, **params):
 
     Returns
     -------
-    matplotlib.figure.Figure
-        Not registered with pyplot; displacements in cm.
+    ee3002.plots.SVGFigure
+        Not registered with pyplot; displacements in cm; its alt text
+        describes the curves it plots (:func:`ee3002.alt.describe`).
     """
-    from matplotlib.figure import Figure
+    from ee3002.plots import new_figure
 
-    fig = Figure(figsize=(3.4 * len(roads) + 0.6, 3.4), dpi=96, layout="constrained")
+    fig = new_figure(3.4 * len(roads) + 0.6, 3.4)
     axes = np.atleast_1d(fig.subplots(1, len(roads), sharey=True))
     for ax, road in zip(axes, roads):
         resp = road_response(model, road, t_final=t_final, **params)

@@ -29,7 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["Quantity", "Numbers", "numbers", "number", "si", "text", "SETTLING_BAND"]
+__all__ = ["Quantity", "Numbers", "numbers", "number", "si", "text", "poles", "SETTLING_BAND"]
 
 from ee3002.metrics import SETTLING_BAND  # noqa: E402  (2 % of the final value)
 
@@ -149,6 +149,45 @@ def text(name, value, unit="", digits=3, glue=True):
     if not (isinstance(name, str) and name.isidentifier()):
         raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'pend_period'")
     result = si(value, unit, digits)
+    if glue:
+        from myst_nb import glue as myst_glue
+
+        myst_glue(name, result, display=False)
+    return result
+
+
+def poles(name, points, unit="1/s", glue=True):
+    """Format poles (or zeros) as the explorer writes them, glue the text under `name`.
+
+    Parameters
+    ----------
+    name : str
+        Glue name, a Python identifier, e.g. ``"qcar_bounce"``.
+    points : sequence of complex
+        Poles or zeros [`unit`]; a conjugate pair prints once, ``a ± bj``.
+    unit : str, optional
+        Default ``"1/s"``.
+    glue : bool, optional
+        ``False`` only formats.
+
+    Returns
+    -------
+    str
+        E.g. ``"−2.12 ± 7.61j 1/s"``; ``"none"`` without points.
+
+    Raises
+    ------
+    ValueError
+        For a `name` that is not an identifier.
+
+    Examples
+    --------
+    >>> poles("p", [-2.12 + 7.61j, -2.12 - 7.61j, -59.2], glue=False)
+    '−2.12 ± 7.61j, −59.2 1/s'
+    """
+    if not (isinstance(name, str) and name.isidentifier()):
+        raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'qcar_bounce'")
+    result = _pole_text(np.asarray(points, dtype=complex), unit)
     if glue:
         from myst_nb import glue as myst_glue
 

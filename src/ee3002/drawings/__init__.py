@@ -48,4 +48,57 @@ def sketch(model):
         raise ValueError(f"no sketch of model {model.name!r}; sketches exist for: "
                          + ", ".join(NAMES))
     module = importlib.import_module(f"ee3002.drawings.{kind}")
-    return getattr(module, model.name)(model)
+    return legible(getattr(module, model.name)(model))
+
+
+#: Width [CSS px] a figure is shown at on a 360 px phone (the book's column).
+PHONE_WIDTH = 328
+#: Smallest text on screen [CSS px] at :data:`PHONE_WIDTH`.
+MIN_TEXT_PX = 10.0
+
+
+def min_font_size(fig, width=PHONE_WIDTH, min_px=MIN_TEXT_PX):
+    """The smallest font size [pt] that stays `min_px` tall when `fig` is shown `width` px wide.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        At 96 dpi (1 pt = 96/72 px), scaled down to `width` when wider.
+    width : float, optional
+        Display width [px]; default :data:`PHONE_WIDTH`.
+    min_px : float, optional
+        Text height [px]; default :data:`MIN_TEXT_PX`.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        For a non-positive `width` or `min_px`.
+    """
+    if not (width > 0 and min_px > 0):
+        raise ValueError(f"width = {width!r} px and min_px = {min_px!r} px must be > 0")
+    natural = fig.get_figwidth() * 96.0
+    return min_px * 72.0 / 96.0 * max(1.0, natural / width)
+
+
+def legible(fig):
+    """Raise every text of a drawing to :func:`min_font_size`, so that the
+    annotations stay at least :data:`MIN_TEXT_PX` on a 360 px phone.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The same figure.
+    """
+    floor = min_font_size(fig)
+    for text in fig.findobj(lambda o: hasattr(o, "get_fontsize") and hasattr(o, "get_text")):
+        if text.get_text().strip() and text.get_fontsize() < floor:
+            text.set_fontsize(floor)
+    return fig

@@ -508,8 +508,8 @@ def gear_motor(model):
     # is drawn reversed, the convention in which the model's theta_m = N theta_L.
     _rotation(ax, 4.0, _sym(model, "theta_load"), ry=0.3, offset=0.06, y=y_load,
               reverse=True)
-    note(ax, -1.7, -2.1, "positive " + _sym(model, "theta_motor") + " and "
-         + _sym(model, "theta_load") + " drawn opposite ways,\nas the mesh turns them: "
+    note(ax, -1.7, -2.3, "positive " + _sym(model, "theta_motor") + " and "
+         + _sym(model, "theta_load") + " drawn\nopposite ways, as the mesh\nturns them: "
          + _sym(model, "theta_motor") + "$\\,=\\,$" + _sym(model, "N") + "$\\,$"
          + _sym(model, "theta_load"), fontsize=12, color=INK, va="center")
     _disk(ax, 4.7, 0.6, 0.3, _sym(model, "JL"), y=y_load)
