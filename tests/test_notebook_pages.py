@@ -129,7 +129,9 @@ def test_code_on_the_page_fits_the_column(path):
 
 def test_block_diagram_alt_text_is_the_drawings_own():
     """A drawn block diagram's alt text is the one ``blockdiagram.draw`` writes
-    from the diagram's description, so it cannot go stale."""
+    from the diagram's description, carried in the SVG's ``<title>`` (applied
+    by the book's ``ee3002_figures`` extension); no cell metadata overrides it,
+    so it cannot go stale."""
     import ee3002
     from ee3002 import blockdiagram
 
@@ -142,9 +144,12 @@ def test_block_diagram_alt_text_is_the_drawings_own():
             for function, name in diagrams.items():
                 if cell["cell_type"] == "code" and f"blockdiagram.{function}(" in text:
                     found.add(function)
-                    alt = cell["metadata"]["mystnb"]["image"]["alt"]
+                    meta = cell["metadata"].get("mystnb", {})
+                    assert "alt" not in meta.get("image", {}), (
+                        f"{path.name}: a typed alt text overrides the drawing's own")
                     options = {"linear": False} if "linear=False" in text else {}
                     diagram = getattr(blockdiagram, function)(ee3002.model(name), **options)
                     drawn = blockdiagram.draw(diagram)
-                    assert alt == drawn.get_label(), f"{path.name}: stale alt text of {function}"
+                    assert drawn.alt_text() == diagram.alt
+                    assert drawn.to_svg().count(f"<title>{diagram.alt}</title>") == 1
     assert found == set(diagrams), f"block diagrams not drawn on any page: {set(diagrams) - found}"

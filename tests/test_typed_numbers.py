@@ -1,0 +1,131 @@
+"""No computed number is typed by hand into a caption or an alt text.
+
+Issue 10, item 6: a caption or alt text that quotes a computed number goes
+stale when a default changes.  Captions take their numbers from myst-nb
+``{glue:text}`` roles that the notebook computes; plots, pole-zero maps and
+block diagrams carry their own alt text, computed from what they draw
+(:mod:`ee3002.alt`, the SVG's ``<title>``), so a cell's ``mystnb.image.alt``
+is only for hand-made drawings and never holds a number.
+
+What may stay typed: the lecture's data and the models' parameter defaults
+(``m = 1000`` kg, a 500 N step, ``g = 9.81``), step sizes and windows that
+the cell itself passes to the model (the code of the figure's cell or of
+the cells just before it), and small integers that count or name things
+(node 1, ``N = 1 to 50``, ``2 %``, ``-180°``).  Every other number is
+flagged.
+"""
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+import ee3002
+
+ROOT = Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+GLUE_ROLE = re.compile(r"\{glue(?::text)?\}`[^`]*`")
+NUMBER = re.compile(r"(?<![\w.])[-−]?\d[\d\s]*(?:\.\d+)?(?:\s?[·×]\s?10\^?\{?[-−]?\d+\}?)?")
+#: Counts, percentages of a definition, angles of the s-plane, exponents.
+SMALL = {0, 1, 2, 3, 4, 5, 10, 63, 90, 180, 270, 360}
+
+
+def _values(text):
+    for match in NUMBER.finditer(GLUE_ROLE.sub("", text)):
+        raw = re.sub(r"\s", "", match.group()).replace("−", "-")
+        raw = re.sub(r"[·×]10\^?\{?(-?\d+)\}?", r"e\1", raw)
+        try:
+            yield match.group().strip(), float(raw)
+        except ValueError:
+            continue
+
+
+def _allowed(model_values, code):
+    """Parameter defaults, step sizes and every literal in the figure's code."""
+    allowed = set(SMALL)
+    for v in model_values:
+        allowed |= {v, abs(v), v * 1e3, v * 1e2, v * 1e-3, v * 1e6, v * 1e9}
+    for literal in re.findall(r"(?<![\w.])\d+(?:\.\d*)?(?:e[-+]?\d+)?", code):
+        x = float(literal)
+        allowed |= {x, x * 1e3, x * 1e2, x * 1e-3}
+    return allowed
+
+
+def _model_values():
+    values = set()
+    for name in ee3002.models():
+        model = ee3002.model(name)
+        values |= {float(v) for v in model.values().values()}
+        values |= {float(model.step_amplitude), float(model.t_final)}
+    return values
+
+
+def typed_numbers(cells, model_values):
+    """``(cell index, field, number)`` for every typed number not allowed."""
+    found = []
+    for k, cell in enumerate(cells):
+        meta = cell.get("metadata", {}).get("mystnb", {})
+        caption = meta.get("figure", {}).get("caption", "")
+        alt = meta.get("image", {}).get("alt", "")
+        if not (caption or alt):
+            continue
+        # an alt text in the metadata (a hand-made drawing's) names things
+        # (node 1, θ 2) but quotes no value
+        for shown, value in _values(alt):
+            if abs(value) not in SMALL:
+                found.append((k, "alt", shown))
+        nearby = "".join("".join(c["source"]) for c in cells[max(0, k - 5):k + 1]
+                         if c["cell_type"] == "code")
+        allowed = _allowed(model_values, nearby)
+        for shown, value in _values(caption):
+            if not any(abs(abs(value) - a) <= 1e-9 * max(1.0, a) for a in allowed):
+                found.append((k, "caption", shown))
+    return found
+
+
+@pytest.fixture(scope="module")
+def model_values():
+    return _model_values()
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
+def test_captions_and_alt_texts_hold_no_typed_computed_number(path, model_values):
+    cells = json.loads(path.read_text())["cells"]
+    found = typed_numbers(cells, model_values)
+    assert not found, (f"{path.name}: numbers typed by hand (glue them, or let the figure "
+                       f"describe itself): {found}")
+
+
+def test_the_check_catches_a_typed_number(model_values):
+    """The check is real: a caption quoting a computed value by hand fails it."""
+    cells = json.loads((ROOT / "notebooks" / "08-dc-motor.ipynb").read_text())["cells"]
+    k = next(i for i, c in enumerate(cells)
+             if "motor_w_time_constant" in json.dumps(c.get("metadata", {})))
+    caption = cells[k]["metadata"]["mystnb"]["figure"]["caption"]
+    assert typed_numbers(cells, model_values) == []
+    cells[k]["metadata"]["mystnb"]["figure"]["caption"] = caption.replace(
+        "{glue:text}`motor_w_time_constant`", "about 17 ms")
+    assert typed_numbers(cells, model_values) == [(k, "caption", "17")]
+    cells[k]["metadata"]["mystnb"]["figure"]["caption"] = caption
+    cells[k]["metadata"]["mystnb"]["image"] = {"alt": "a rise to about 36 rad/s"}
+    assert typed_numbers(cells, model_values) == [(k, "alt", "36")]
+    cells[k]["metadata"]["mystnb"]["image"] = {"alt": "the rotor m1 and node 2"}
+    assert typed_numbers(cells, model_values) == []
+
+
+def test_figures_carry_their_own_alt_text():
+    """Plots describe their curves; the SVG carries it as <title> for the book."""
+    from ee3002 import blockdiagram, plots
+
+    motor = ee3002.model("dc_motor")
+    fig = plots.step_figure(motor, output="omega")
+    final = float(motor.tf("omega", "va").dcgain()) * motor.step_amplitude
+    said = re.search(r"rises from 0 rad/s to ([\d.]+) rad/s", fig.alt_text())
+    assert said and float(said.group(1)) == pytest.approx(final, rel=0.01)
+    assert f"<title>{fig.alt_text()}</title>" in fig.to_svg()
+    pz = plots.pole_zero_figure(motor)
+    assert pz.alt_text().startswith("s-plane plot: poles (×) at −1.45·10⁶, −59.2 and 0")
+    diagram = blockdiagram.pendulum_diagram(ee3002.model("pendulum"))
+    drawn = blockdiagram.draw(diagram)
+    assert drawn.alt_text() == diagram.alt and "<title>Block diagram" in drawn.to_svg()
