@@ -104,7 +104,14 @@ def test_every_figure_cell_has_caption_and_alt_text(path):
             assert figure.get("caption"), f"{path.name}: figure without caption"
             assert figure.get("name"), f"{path.name}: figure without name"
             image = cell["metadata"]["mystnb"].get("image", {})
-            assert image.get("alt"), f"{path.name}: figure {figure.get('name')} without alt text"
+            if image.get("alt"):
+                continue   # a hand-made drawing's description
+            # else the figure computes its own alt text (ee3002.alt, the SVG's
+            # <title>, applied by book/_ext/ee3002_figures.py): made by the package
+            code = "".join(cell["source"])
+            assert re.search(r"(plots\.(step|pole_zero|bode)_figure|plots\.new_figure|"
+                             r"blockdiagram\.(draw|response_figure)|animation\.road_figure)\(",
+                             code), f"{path.name}: figure {figure.get('name')} without alt text"
 
 
 def test_notebooks_have_kebab_case_numbered_names():
