@@ -1,4 +1,4 @@
-"""No computed number is typed by hand into a caption or an alt text.
+"""No computed number is typed by hand into a caption, an alt text or a sentence.
 
 Issue 10, item 6: a caption or alt text that quotes a computed number goes
 stale when a default changes.  Captions take their numbers from myst-nb
@@ -13,6 +13,14 @@ the cell itself passes to the model (the code of the figure's cell or of
 the cells just before it), and small integers that count or name things
 (node 1, ``N = 1 to 50``, ``2 %``, ``-180°``).  Every other number is
 flagged.
+
+Sentences (the prose of markdown cells, maths included) follow the same
+rule: a computed number in a sentence comes from a ``{glue:text}`` role fed
+by a hidden cell.  An exercise's own statement keeps its data typed; inside
+a solution the answers are glued too, and the few typed constants of a
+worked calculation (``ln 10 ≈ 2.3``) are listed in :data:`TYPED` with the
+reason each stays, as is lecture or literature data that no model holds
+(a 10 to 15 Hz design band, a citation's chapter).
 """
 
 import json
@@ -29,6 +37,42 @@ GLUE_ROLE = re.compile(r"\{glue(?::text)?\}`[^`]*`")
 NUMBER = re.compile(r"(?<![\w.])[-−]?\d[\d\s]*(?:\.\d+)?(?:\s?[·×]\s?10\^?\{?[-−]?\d+\}?)?")
 #: Counts, percentages of a definition, angles of the s-plane, exponents.
 SMALL = {0, 1, 2, 3, 4, 5, 10, 63, 90, 180, 270, 360}
+
+
+#: Typed numbers of the prose that are not computed, by page: ``{shown: why}``.
+TYPED = {
+    "01-cruise-control": {"2.3": "ln 10 in the worked solution, t = τ ln 10 ≈ 2.3 τ"},
+    "02-quarter-car": {"15": "the designers' 10 to 15 Hz wheel-hop band (Gillespie)",
+                       "18": "the animation's driving speed, 18 km/h"},
+    "03-pendulum": {"15": "one of the torque steps of the table, 15 N·m"},
+    "04-satellite": {"1·10^{-6}": "literature: disturbance moments 10⁻⁶ to 10⁻⁴ N·m",
+                     "1·10^{-4}": "literature: disturbance moments 10⁻⁶ to 10⁻⁴ N·m"},
+    "05-disk-drive": {"1·10^6": "1/I2 in the worked solution, √(526 (2·10⁵ + 10⁶))"},
+    "06-bridged-tee": {"1.98": "the worked solution's C2 = 0.01 C1/1.98",
+                       "19.8": "the worked solution's factor √19.8 (10 nF over C1/198)"},
+}
+#: Parts of a markdown cell that quote no value: code, role targets, directive
+#: options, headings, citations (years, chapters, editions).
+_NOT_PROSE = [
+    (re.compile(r"^```\{exercise\}.*?^```\s*$", re.M | re.S), ""),  # the exercise's own data
+    (re.compile(r"^```\{solution-(?:start|end)\}.*?^```\s*$", re.M | re.S), ""),
+    (re.compile(r"^```(?!\{).*?^```\s*$", re.M | re.S), ""),  # code blocks
+    (re.compile(r"^:[\w-]+:.*$", re.M), ""),  # directive options
+    (re.compile(r"\{(?:doc|ref|numref|eq|cite)\}`[^`]*`"), ""),
+    (GLUE_ROLE, ""),
+    (re.compile(r"`[^`]*`"), ""),  # code spans
+    (re.compile(r"^#+ .*$", re.M), ""),  # headings
+    (re.compile(r"\b(?:1[89]|20)\d\d\b|\b(?:chapter|ch\.)\s*\d+|\b\d+(?:st|nd|rd|th) ed\."), ""),
+    (re.compile(r"\s*\\(?:cdot|times)\s*10\^"), "·10^"),  # LaTeX 5\cdot10^{-6}
+    (re.compile(r"(?<![\d.·])10\^"), "1·10^"),  # a bare power of ten, 10^{-6}
+]
+
+
+def prose(source):
+    """The text of a markdown cell that can quote a number."""
+    for pattern, replacement in _NOT_PROSE:
+        source = pattern.sub(replacement, source)
+    return source
 
 
 def _values(text):
@@ -84,6 +128,32 @@ def typed_numbers(cells, model_values):
     return found
 
 
+def typed_in_sentences(cells, model_values, typed=(), near=3):
+    """``(cell index, "text" or "solution", number)`` for every typed number
+    in a markdown cell's prose that is neither allowed nor listed in `typed`.
+
+    Allowed as for captions, with the literals of the code cells within
+    `near` cells (a sentence describes the cell before or after it).
+    """
+    found = []
+    in_solution = False
+    for k, cell in enumerate(cells):
+        if cell["cell_type"] != "markdown":
+            continue
+        source = "".join(cell["source"])
+        in_solution = in_solution or "{solution-start}" in source
+        code = "".join("".join(c["source"]) for c in cells[max(0, k - near):k + near + 1]
+                       if c["cell_type"] == "code")
+        allowed = _allowed(model_values, code)
+        for shown, value in _values(prose(source)):
+            if shown in typed:
+                continue
+            if not any(abs(abs(value) - a) <= 1e-9 * max(1.0, a) for a in allowed):
+                found.append((k, "solution" if in_solution else "text", shown))
+        in_solution = in_solution and "{solution-end}" not in source
+    return found
+
+
 @pytest.fixture(scope="module")
 def model_values():
     return _model_values()
@@ -95,6 +165,45 @@ def test_captions_and_alt_texts_hold_no_typed_computed_number(path, model_values
     found = typed_numbers(cells, model_values)
     assert not found, (f"{path.name}: numbers typed by hand (glue them, or let the figure "
                        f"describe itself): {found}")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[nb.stem for nb in NOTEBOOKS])
+def test_sentences_hold_no_typed_computed_number(path, model_values):
+    cells = json.loads(path.read_text())["cells"]
+    found = typed_in_sentences(cells, model_values, TYPED.get(path.stem, {}))
+    assert not found, (f"{path.name}: numbers typed by hand in sentences (glue them from "
+                       f"a hidden cell, or list typed data in TYPED with a reason): {found}")
+
+
+def test_s_domain_page_holds_no_typed_computed_number(model_values):
+    """The book's executed page (MyST markdown) follows the same rule."""
+    text = (ROOT / "book" / "s-domain.md").read_text()
+    text = re.sub(r"^```\{code-cell\}.*?^```\s*$", "", text, flags=re.M | re.S)
+    cells = [{"cell_type": "markdown", "source": [text]}]
+    assert typed_in_sentences(cells, model_values) == []
+
+
+def test_the_sentence_check_catches_a_typed_number(model_values):
+    """The check is real: a sentence quoting a computed value by hand fails it,
+    in the main text and in a solution; an exercise's own data passes."""
+    path = ROOT / "notebooks" / "03-pendulum.ipynb"
+    cells = json.loads(path.read_text())["cells"]
+    typed = TYPED[path.stem]
+    assert typed_in_sentences(cells, model_values, typed) == []
+    k = next(i for i, c in enumerate(cells) if "{glue:text}`pend_omega`" in "".join(c["source"]))
+    source = "".join(cells[k]["source"])
+    cells[k]["source"] = [source.replace("{glue:text}`pend_omega`", "3.13 rad/s")]
+    assert typed_in_sentences(cells, model_values, typed) == [(k, "text", "3.13")]
+    cells[k]["source"] = [source]
+    j = next(i for i, c in enumerate(cells)
+             if "{glue:text}`pend_critical_torque`" in "".join(c["source"]))
+    solution = "".join(cells[j]["source"])
+    cells[j]["source"] = [solution.replace("{glue:text}`pend_critical_torque`", "7.11 N·m")]
+    assert typed_in_sentences(cells, model_values, typed) == [(j, "solution", "7.11")]
+    cells[j]["source"] = [solution]
+    e = next(i for i, c in enumerate(cells) if "{exercise}" in "".join(c["source"]))
+    cells[e]["source"] = ["".join(cells[e]["source"]).replace(":label:", "Take 7.25 N·m.\n:label:")]
+    assert typed_in_sentences(cells, model_values, typed) == []
 
 
 def test_the_check_catches_a_typed_number(model_values):

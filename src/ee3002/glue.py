@@ -29,7 +29,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["Quantity", "Numbers", "numbers", "number", "si", "text", "poles", "SETTLING_BAND"]
+__all__ = ["Quantity", "Numbers", "numbers", "number", "si", "text", "ratio", "poles",
+           "SETTLING_BAND"]
 
 from ee3002.metrics import SETTLING_BAND  # noqa: E402  (2 % of the final value)
 
@@ -112,7 +113,7 @@ def si(value, unit, digits=3):
     return engineering(value, unit, digits)
 
 
-def text(name, value, unit="", digits=3, glue=True):
+def text(name, value, unit="", digits=3, glue=True, prefix=True):
     """Format one computed value, glue it under `name` and return the text.
 
     For a caption's or a sentence's number that :func:`numbers` does not
@@ -130,6 +131,11 @@ def text(name, value, unit="", digits=3, glue=True):
         Significant digits.
     glue : bool, optional
         ``False`` only formats (outside a notebook, in tests).
+    prefix : bool, optional
+        ``False`` keeps the unit as it is, without an SI prefix (``0.204
+        rad``, not ``204 mrad``), as a sentence that compares angles in
+        radians reads best.  An angle in degrees (unit ``"°"``) takes no
+        space: ``45°``.
 
     Returns
     -------
@@ -145,10 +151,61 @@ def text(name, value, unit="", digits=3, glue=True):
     --------
     >>> text("pend_period", 2.006, "s", glue=False)
     '2.01 s'
+    >>> text("pend_swing", 0.2039, "rad", glue=False, prefix=False), text("a", 44.7, "°", 2, False)
+    ('0.204 rad', '45°')
     """
     if not (isinstance(name, str) and name.isidentifier()):
         raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'pend_period'")
-    result = si(value, unit, digits)
+    if unit == "°":
+        result = si(value, "", digits) + "°"
+    elif not prefix:
+        result = si(value, "", digits) + (f" {unit}" if unit else "")
+    else:
+        result = si(value, unit, digits)
+    if glue:
+        from myst_nb import glue as myst_glue
+
+        myst_glue(name, result, display=False)
+    return result
+
+
+def ratio(name, value, digits=2, glue=True):
+    """A large ratio as a sentence writes it, rounded and grouped in
+    thousands ("some 25 000 times faster"), glued under `name`.
+
+    Parameters
+    ----------
+    name : str
+        Glue name, a Python identifier.
+    value : float
+        A positive ratio.
+    digits : int, optional
+        Significant digits.
+    glue : bool, optional
+        ``False`` only formats.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ValueError
+        For a `name` that is not an identifier or a `value` that is not positive.
+
+    Examples
+    --------
+    >>> ratio("r", 24560.2, glue=False), ratio("r", 16.9, glue=False), ratio("r", 9.2, glue=False)
+    ('25 000', '17', '9.2')
+    """
+    if not (isinstance(name, str) and name.isidentifier()):
+        raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'pole_ratio'")
+    value = float(value)
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"value = {value!r} must be a positive ratio")
+    rounded = round(value, digits - 1 - math.floor(math.log10(value)))
+    result = (f"{rounded:,.0f}".replace(",", " ") if rounded >= 10 ** (digits - 1)
+              else f"{rounded:g}")
     if glue:
         from myst_nb import glue as myst_glue
 
