@@ -150,3 +150,28 @@ def test_gear_sketch_states_the_sign_convention():
     eq = gear.equations[3]
     assert eq.lhs == gear.symbols["theta_motor"] and \
         eq.rhs == gear.symbols["N"] * gear.symbols["theta_load"]
+
+
+def test_sketch_text_is_legible_on_a_phone_and_not_large_on_a_desktop():
+    """Every sketch's text is at least 10 px where a 360 px phone shows the
+    image (312 px wide) and at most 14 px at 1280 px, where the SVG's own
+    width (at most 437 px) sets its size in the 672 px column."""
+    import re
+
+    import ee3002
+    from ee3002 import drawings
+    from ee3002.catalog import CATALOG
+
+    for entry in CATALOG:
+        if entry.drawing is None:
+            continue
+        fig = drawings.sketch(ee3002.model(entry.name))
+        natural = fig.get_figwidth() * 96.0
+        size, unit = re.search(r'<svg [^>]*?width="([\d.]+)(px|pt)"', fig.to_svg()).groups()
+        shown = float(size) * (4 / 3 if unit == "pt" else 1)  # CSS px
+        for text in fig.findobj(lambda o: hasattr(o, "get_fontsize") and hasattr(o, "get_text")):
+            if not text.get_text().strip():
+                continue
+            px = text.get_fontsize() * 96 / 72 / natural
+            assert px * min(shown, 312) >= 10 - 1e-6, (entry.name, text.get_text())
+            assert px * min(shown, 672) <= 14 + 1e-6, (entry.name, text.get_text())

@@ -50,6 +50,10 @@ TYPED = {
     "05-disk-drive": {"1·10^6": "1/I2 in the worked solution, √(526 (2·10⁵ + 10⁶))"},
     "06-bridged-tee": {"1.98": "the worked solution's C2 = 0.01 C1/1.98",
                        "19.8": "the worked solution's factor √19.8 (10 nF over C1/198)"},
+    "linearisation": {**{a: "an angle the error table tabulates (a row, not a result)"
+                         for a in ("0.10", "0.204", "0.245", "0.32", "0.50", "0.78", "1.00")},
+                      "6": "the hint 'somewhere between 6 and 8 N·m' (an exercise finds it)",
+                      "8": "the hint 'somewhere between 6 and 8 N·m' (an exercise finds it)"},
 }
 #: Parts of a markdown cell that quote no value: code, role targets, directive
 #: options, headings, citations (years, chapters, editions).
@@ -175,12 +179,22 @@ def test_sentences_hold_no_typed_computed_number(path, model_values):
                        f"a hidden cell, or list typed data in TYPED with a reason): {found}")
 
 
-def test_s_domain_page_holds_no_typed_computed_number(model_values):
-    """The book's executed page (MyST markdown) follows the same rule."""
-    text = (ROOT / "book" / "s-domain.md").read_text()
+BOOK_PAGES = sorted(p for p in (ROOT / "book").glob("*.md")
+                    if "file_format: mystnb" in p.read_text().split("\n---", 1)[0])
+
+
+@pytest.mark.parametrize("path", BOOK_PAGES, ids=[p.stem for p in BOOK_PAGES])
+def test_book_pages_hold_no_typed_computed_number(path, model_values):
+    """The book's executed pages (MyST markdown) follow the same rule."""
+    text = path.read_text().split("\n---\n", 1)[1]  # after the front matter
     text = re.sub(r"^```\{code-cell\}.*?^```\s*$", "", text, flags=re.M | re.S)
     cells = [{"cell_type": "markdown", "source": [text]}]
-    assert typed_in_sentences(cells, model_values) == []
+    found = typed_in_sentences(cells, model_values, TYPED.get(path.stem, {}))
+    assert found == [], f"{path.name}: numbers typed by hand in sentences: {found}"
+
+
+def test_the_book_pages_are_checked():
+    assert {p.stem for p in BOOK_PAGES} >= {"s-domain", "linearisation", "advanced-models"}
 
 
 def test_the_sentence_check_catches_a_typed_number(model_values):

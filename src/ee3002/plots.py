@@ -39,6 +39,10 @@ class SVGFigure(_Figure):
 
     #: Describe the curves in the alt text when no label is set.
     describe_curves = False
+    #: Width [CSS px] the SVG asks to be shown at (its ``width`` attribute),
+    #: when narrower than the figure; ``None``: the figure's own width.  A
+    #: narrow column still shrinks it (``max-width: 100%``).
+    display_width = None
 
     def alt_text(self):
         """The figure's alt text.
@@ -73,6 +77,16 @@ class SVGFigure(_Figure):
         with matplotlib.rc_context({"mathtext.fontset": "cm", "svg.hashsalt": "ee3002"}):
             self.savefig(buf, format="svg", facecolor="white", metadata={"Date": None})
         svg = buf.getvalue()
+        natural = self.get_figwidth() * 96.0
+        if self.display_width is not None and self.display_width < natural:
+            import re
+
+            scale = self.display_width / natural
+            # the root's size only; the viewBox keeps the drawing's coordinates
+            svg = re.sub(r'(<svg [^>]*?)width="([\d.]+)pt" height="([\d.]+)pt"',
+                         lambda m: (f'{m.group(1)}width="{float(m.group(2)) * 4 / 3 * scale:.1f}px" '
+                                    f'height="{float(m.group(3)) * 4 / 3 * scale:.1f}px"'),
+                         svg, count=1)
         alt = self.alt_text()
         if alt:
             from xml.sax.saxutils import escape

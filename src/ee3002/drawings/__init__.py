@@ -51,10 +51,37 @@ def sketch(model):
     return legible(getattr(module, model.name)(model))
 
 
-#: Width [CSS px] a figure is shown at on a 360 px phone (the book's column).
-PHONE_WIDTH = 328
+#: Width [CSS px] a figure is shown at on a 360 px phone: the book's output
+#: box is 328 px and the image inside it 312 px (measured in Chromium).
+PHONE_WIDTH = 312
 #: Smallest text on screen [CSS px] at :data:`PHONE_WIDTH`.
 MIN_TEXT_PX = 10.0
+#: Largest text on screen [CSS px] on a desktop, where the column (672 px
+#: for an image at 1280 px) would show a wide drawing at full size.
+MAX_TEXT_PX = 14.0
+
+
+def display_width(fig, width=PHONE_WIDTH, min_px=MIN_TEXT_PX, max_px=MAX_TEXT_PX):
+    """The widest a drawing may be shown [CSS px] so that text that is
+    `min_px` at `width` (a phone) is at most `max_px` on a desktop.
+
+    One image serves both: text scales with the image, and a phone shows
+    it `width` px wide, so a desktop may show it at most
+    ``width * max_px / min_px`` (437 px) wide; narrower figures keep
+    their own width.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        At 96 dpi.
+    width, min_px, max_px : float, optional
+        Phone width and the text limits [px].
+
+    Returns
+    -------
+    float
+    """
+    return min(fig.get_figwidth() * 96.0, width * max_px / min_px)
 
 
 def min_font_size(fig, width=PHONE_WIDTH, min_px=MIN_TEXT_PX):
@@ -84,9 +111,30 @@ def min_font_size(fig, width=PHONE_WIDTH, min_px=MIN_TEXT_PX):
     return min_px * 72.0 / 96.0 * max(1.0, natural / width)
 
 
+def max_font_size(fig, max_px=MAX_TEXT_PX):
+    """The largest font size [pt] that is at most `max_px` tall when `fig`
+    is shown at :func:`display_width`.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    max_px : float, optional
+        Text height [px]; default :data:`MAX_TEXT_PX`.
+
+    Returns
+    -------
+    float
+    """
+    natural = fig.get_figwidth() * 96.0
+    return max_px * 72.0 / 96.0 * natural / display_width(fig, max_px=max_px)
+
+
 def legible(fig):
-    """Raise every text of a drawing to :func:`min_font_size`, so that the
-    annotations stay at least :data:`MIN_TEXT_PX` on a 360 px phone.
+    """Fit every text of a drawing between :func:`min_font_size` and
+    :func:`max_font_size` and ask the SVG to be shown at most
+    :func:`display_width` wide: the annotations are at least
+    :data:`MIN_TEXT_PX` on a 360 px phone and at most :data:`MAX_TEXT_PX`
+    at 1280 px.
 
     Parameters
     ----------
@@ -97,8 +145,9 @@ def legible(fig):
     matplotlib.figure.Figure
         The same figure.
     """
-    floor = min_font_size(fig)
+    floor, ceiling = min_font_size(fig), max_font_size(fig)
     for text in fig.findobj(lambda o: hasattr(o, "get_fontsize") and hasattr(o, "get_text")):
-        if text.get_text().strip() and text.get_fontsize() < floor:
-            text.set_fontsize(floor)
+        if text.get_text().strip():
+            text.set_fontsize(min(max(text.get_fontsize(), floor), ceiling))
+    fig.display_width = display_width(fig)
     return fig
