@@ -15,8 +15,9 @@ image's ``alt``.
 >>> ax = fig.add_subplot(xlabel="time $t$ [s]", ylabel=r"$\\theta$ [rad]")
 >>> t = np.linspace(0, 10, 1001)
 >>> _ = ax.plot(t, 1 - np.exp(-t), label="step"); _ = ax.set_xlim(0, 10)
->>> print(describe(fig))
-Plot of θ [rad] against time t [s] from 0 to 10 s. step: rises from 0 rad to 1 rad.
+>>> print(describe(fig))  # doctest: +NORMALIZE_WHITESPACE
+Plot of θ [rad] against time t [s] from 0 to 10 s. step: rises from 0 rad to 1 rad at 10 s, the end
+of the plot.
 """
 
 from __future__ import annotations
@@ -122,7 +123,7 @@ def curve_text(x, y, x_unit="", y_unit=""):
     Returns
     -------
     str
-        E.g. ``"rises from 0 m/s to 10 m/s"``, ``"starts at 0 mm, peaks at
+        E.g. ``"rises from 0 m/s to 9.99 m/s at 200 s, the end of the plot"``, ``"starts at 0 mm, peaks at
         75.3 mm at 0.341 s, ..., ends at 50 mm"``, ``"oscillates between 0
         and 204 mrad, 5 peaks, ..."``; ``"no data"`` for an empty curve.
 
@@ -145,7 +146,9 @@ def curve_text(x, y, x_unit="", y_unit=""):
     start, end = _num(y[0], y_unit), _num(y[-1], y_unit)
     if not extremes:
         verb = "rises" if y[-1] > y[0] else "falls"
-        return f"{verb} from {start} to {end}"
+        # the last sample, at the end of the plotted window (a caption may
+        # quote the final value, which the curve only approaches)
+        return f"{verb} from {start} to {end} at {_num(x[-1], x_unit)}, the end of the plot"
     peaks = [k for k in extremes if k + 1 < len(y) and y[k] >= y[k + 1]]
     if len(extremes) >= 5 and peaks:
         first, last = peaks[0], peaks[-1]

@@ -153,9 +153,16 @@ def text(name, value, unit="", digits=3, glue=True, prefix=True):
     '2.01 s'
     >>> text("pend_swing", 0.2039, "rad", glue=False, prefix=False), text("a", 44.7, "°", 2, False)
     ('0.204 rad', '45°')
+    >>> text("notch", 503.3, "Hz", digits=1, glue=False), text("tau", 6.875e-7, "s", 1, False)
+    ('500 Hz', '700 ns')
     """
     if not (isinstance(name, str) and name.isidentifier()):
         raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'pend_period'")
+    value = float(value)
+    if math.isfinite(value) and value != 0:
+        # round first: the explorer's format keeps every digit left of the
+        # point (687.5 ns at 1 digit would print "688 ns", not "700 ns")
+        value = float(f"{value:.{digits - 1}e}")
     if unit == "°":
         result = si(value, "", digits) + "°"
     elif not prefix:
