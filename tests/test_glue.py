@@ -75,7 +75,8 @@ def test_glue_calls_myst_nb(monkeypatch):
     monkeypatch.setattr(myst_nb, "glue", lambda name, value, display=True:
                         seen.__setitem__(name, (value, display)))
     n = glue.numbers("car", ee3002.model("cruise_control"))
-    assert seen["car_settling_time"] == ("78.2 s", False)
+    # glued with a non-breaking space: a sentence never breaks 78.2 from s
+    assert seen["car_settling_time"] == ("78.2\u00a0s", False)
     assert set(seen) == {f"car_{k}" for k in n}
     assert "| `car_settling_time` | 78.2 s |" in n._repr_markdown_()
 
@@ -115,7 +116,7 @@ def test_text_formats_and_glues(monkeypatch):
     monkeypatch.setattr(myst_nb, "glue", lambda name, value, display=True:
                         seen.__setitem__(name, (value, display)))
     assert glue.text("pend_period", 2 * math.pi / math.sqrt(9.81), "s") == "2.01 s"
-    assert seen == {"pend_period": ("2.01 s", False)}
+    assert seen == {"pend_period": ("2.01\u00a0s", False)}
     with pytest.raises(ValueError, match="name = 'my period'"):
         glue.text("my period", 1.0, "s")
 

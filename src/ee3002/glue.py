@@ -113,6 +113,15 @@ def si(value, unit, digits=3):
     return engineering(value, unit, digits)
 
 
+def _glue(name, text):
+    """Glue `text` under `name` (not displayed), its spaces non-breaking:
+    a sentence never breaks a number from its unit ("5" at a line's end,
+    "%" on the next) or "25 000" in two."""
+    from myst_nb import glue as myst_glue
+
+    myst_glue(name, text.replace(" ", "\u00a0"), display=False)
+
+
 def text(name, value, unit="", digits=3, glue=True, prefix=True):
     """Format one computed value, glue it under `name` and return the text.
 
@@ -170,9 +179,7 @@ def text(name, value, unit="", digits=3, glue=True, prefix=True):
     else:
         result = si(value, unit, digits)
     if glue:
-        from myst_nb import glue as myst_glue
-
-        myst_glue(name, result, display=False)
+        _glue(name, result)
     return result
 
 
@@ -214,9 +221,7 @@ def ratio(name, value, digits=2, glue=True):
     result = (f"{rounded:,.0f}".replace(",", " ") if rounded >= 10 ** (digits - 1)
               else f"{rounded:g}")
     if glue:
-        from myst_nb import glue as myst_glue
-
-        myst_glue(name, result, display=False)
+        _glue(name, result)
     return result
 
 
@@ -253,9 +258,7 @@ def poles(name, points, unit="1/s", glue=True):
         raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'qcar_bounce'")
     result = _pole_text(np.asarray(points, dtype=complex), unit)
     if glue:
-        from myst_nb import glue as myst_glue
-
-        myst_glue(name, result, display=False)
+        _glue(name, result)
     return result
 
 
@@ -389,8 +392,6 @@ def numbers(name_prefix, model, output=None, input=None, amplitude=None, glue=Tr
                                                    si(pair["wn"], "rad/s"))
             result["damping_ratio"] = Quantity(pair["zeta"], "", si(pair["zeta"], ""))
     if glue:
-        from myst_nb import glue as myst_glue
-
         for key, q in result.items():
-            myst_glue(f"{name_prefix}_{key}", q.text, display=False)
+            _glue(f"{name_prefix}_{key}", q.text)
     return result
