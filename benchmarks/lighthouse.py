@@ -29,7 +29,7 @@ LIGHTHOUSE = ROOT / "node_modules" / ".bin" / "lighthouse"
 CATEGORIES = ("performance", "accessibility", "best-practices", "seo")
 GOALS = {"performance": 90, "accessibility": 100, "best-practices": 100, "seo": 95}
 METRICS = {"first-contentful-paint": "FCP", "largest-contentful-paint": "LCP",
-           "total-blocking-time": "TBT", "cumulative-layout-shift": "CLS"}
+           "total-blocking-time": "TBT", "cumulative-layout-shift": "CLS", "dom-size": "DOM"}
 RUNS = 3
 FLAGS = ("--headless=new --no-sandbox --disable-gpu --disable-dev-shm-usage "
          "--disable-background-networking --disable-component-update --disable-sync "
@@ -52,9 +52,11 @@ def pages(site):
                            sorted((site / "notebooks").glob("*.html"))]
 
 
-def audit(url, log=print):
+def audit(url, log=print, save=None):
     """One Lighthouse run on `url`: ({category: score 0-100}, {metric: value
-    in ms or unitless}, {audit id: title} of the failed audits)."""
+    in ms or unitless}, {audit id: title} of the failed audits).  `save`: a
+    path to keep the full JSON report at (its trace summaries: main-thread
+    work by category, long tasks, DOM size)."""
     if not LIGHTHOUSE.exists():
         raise RuntimeError(f"{LIGHTHOUSE} is missing: run npm ci (./dev setup)")
     env = dict(os.environ, CHROME_PATH=os.environ.get("CHROME_PATH", str(CHROMIUM)))
@@ -66,8 +68,13 @@ def audit(url, log=print):
         if done.returncode != 0 or not out.exists():
             raise RuntimeError(f"lighthouse failed on {url}: {done.stderr[-2000:]}")
         report = json.loads(out.read_text())
+        if save is not None:
+            Path(save).parent.mkdir(parents=True, exist_ok=True)
+            Path(save).write_text(out.read_text())
     scores = {c: round(100 * (report["categories"][c]["score"] or 0)) for c in CATEGORIES}
     metrics = {m: report["audits"][m]["numericValue"] for m in METRICS}
+    # the page's element count (Lighthouse's dom-size audit, not scored)
+    metrics["dom-size"] = report["audits"]["dom-size"].get("numericValue", 0)
     failed = {}
     for category in CATEGORIES:
         for ref in report["categories"][category]["auditRefs"]:
@@ -77,14 +84,17 @@ def audit(url, log=print):
     return scores, metrics, failed
 
 
-def measure(site, relatives, runs=RUNS, log=print):
-    """{page: (median scores, median metrics, failed audits of any run)}."""
+def measure(site, relatives, runs=RUNS, log=print, save=None):
+    """{page: (median scores, median metrics, failed audits of any run)};
+    `save`: a folder for the JSON reports (PAGE-RUN.json)."""
     results = {}
     with serve_compressed(site) as base:
         for relative in relatives:
             runs_of_page = []
             for k in range(runs):
-                runs_of_page.append(audit(f"{base}/{relative}", log=log))
+                report = None if save is None else \
+                    Path(save) / f"{relative.replace('/', '_').removesuffix('.html')}-{k + 1}.json"
+                runs_of_page.append(audit(f"{base}/{relative}", log=log, save=report))
                 scores = runs_of_page[-1][0]
                 log(f"lighthouse {relative} run {k + 1}/{runs}: "
                     + ", ".join(f"{c} {scores[c]}" for c in CATEGORIES))
@@ -101,16 +111,17 @@ def measure(site, relatives, runs=RUNS, log=print):
 
 def _metric_text(metrics):
     return ", ".join(f"{short} {metrics[m]:.3f}" if short == "CLS"
+                     else f"{short} {metrics[m]:.0f}" if short == "DOM"
                      else f"{short} {metrics[m] / 1000:.1f} s" if short != "TBT"
                      else f"{short} {metrics[m]:.0f} ms" for m, short in METRICS.items())
 
 
-def run(site=None, log=print, runs=RUNS, relatives=None):
+def run(site=None, log=print, runs=RUNS, relatives=None, save=None):
     """Rows (one per page) and notes (the audits below 0.9 in some run)."""
     site = find_site(site)
     if site is None:
         raise RuntimeError("no built book: run ./dev build first")
-    results = measure(site, relatives or pages(site), runs=runs, log=log)
+    results = measure(site, relatives or pages(site), runs=runs, log=log, save=save)
     rows, notes = [], []
     for relative, (scores, metrics, failed) in results.items():
         ok = all(scores[c] >= GOALS[c] for c in CATEGORIES)
@@ -130,10 +141,12 @@ def main(argv=None):
                         "(default: the home page and every notebook page)")
     parser.add_argument("--runs", type=int, default=RUNS)
     parser.add_argument("--site", help="built book (default: _build/html)")
+    parser.add_argument("--save", help="folder to keep the JSON reports in (e.g. test-artifacts/"
+                        "lighthouse): main-thread work, long tasks, DOM size per run")
     args = parser.parse_args(argv)
     log = lambda message: print(message, file=sys.stderr, flush=True)  # noqa: E731
     rows, notes = run(site=args.site or ROOT / "_build" / "html", log=log, runs=args.runs,
-                      relatives=args.pages or None)
+                      relatives=args.pages or None, save=args.save)
     for row in rows:
         print(f"{row.model}: {row.measured} {row.mark()}")
     for note in notes:

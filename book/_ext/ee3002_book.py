@@ -14,13 +14,15 @@
   macro, so it is removed from the written pages when the build finishes.
 - myst-nb embeds the executed notebook's ipywidgets state as a JSON script
   in each page; the book loads no widget JavaScript, so it is removed too.
-- Maths is typeset when the build finishes, by MathJax 3 itself running in
-  node (``typeset_math.js``, npm's ``mathjax-full``): CHTML with the
-  assistive MathML that screen readers read, and one stylesheet per page
-  holding only the characters it uses; MathJax's fonts are served from
-  ``_static/mathjax``.  No page loads MathJax's 1.16 MB ``tex-chtml.js``,
-  which took most of a phone's main thread, and formulas are no longer
-  Tab stops (MathJax's menu made each one focusable).
+- Maths is typeset when the build finishes, as native MathML (MathML
+  Core, which Chromium, Firefox and Safari lay out themselves), by Temml in
+  node (``typeset_math.js``, npm's ``temml``), with the OpenType MATH font
+  STIX Two Math (npm's ``@fontsource/stix-two-math``) served from
+  ``_static/ee3002-math``.  No page loads a maths script; formulas are not
+  Tab stops; screen readers read the MathML itself.  Until this, MathJax's
+  CHTML output plus its assistive MathML held every formula twice (5-6k
+  elements on a notebook page), and laying those boxes out took much of a
+  phone's main thread (Lighthouse, see ``typeset_math.js``).
 - Script files in <head> load with ``defer`` (not the small
   ``documentation_options.js`` that inline scripts use).
 - Every page gets a ``<meta name="description">`` (its first paragraph);
@@ -53,7 +55,12 @@ from sphinx.errors import ExtensionError
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 TYPESETTER = HERE / "typeset_math.js"
-FONTS = "_static/mathjax/output/chtml/fonts/woff-v2"
+#: The maths font: STIX Two Math (npm's @fontsource/stix-two-math, the whole
+#: font with its MATH table), cut when the build finishes to the characters
+#: the book's formulas use (fontTools, see _subset_font).
+FONT = "_static/ee3002-math/STIXTwoMath.woff"
+FONT_SOURCE = ROOT / "node_modules" / "@fontsource" / "stix-two-math" / "files" / \
+    "stix-two-math-latin-400-normal.woff"
 SEARCH_TEXT = "_static/ee3002-search-text.js"
 
 _FONTAWESOME_JS = re.compile(
@@ -171,7 +178,7 @@ def _math_items(text):
     for match in _MATH.finditer(text):
         display = match.group(2) == "div"
         inner = match.group(3)
-        if "<mjx-" in inner:        # typeset by an earlier build
+        if "<math" in inner:        # typeset by an earlier build
             continue
         found = list(_DELIMITED.finditer(inner))
         if found:
@@ -189,13 +196,13 @@ def _typeset_pages(texts, outdir):
     for page, text in texts.items():
         items = _math_items(text)
         if items:
-            font_url = os.path.relpath(outdir / FONTS, page.parent).replace(os.sep, "/")
+            font_url = os.path.relpath(outdir / FONT, page.parent).replace(os.sep, "/")
             pages[str(page)] = {"fontURL": font_url, "items": items}
     if not pages:
         return {}
     node = shutil.which("node")
     if node is None:
-        raise ExtensionError("ee3002_book: node is needed to typeset the maths (MathJax)")
+        raise ExtensionError("ee3002_book: node is needed to typeset the maths (Temml)")
     done = subprocess.run([node, str(TYPESETTER)], input=json.dumps({"pages": pages}),
                           capture_output=True, text=True, cwd=ROOT)
     if done.returncode != 0:
@@ -210,7 +217,7 @@ def _substitute_math(text, typeset):
 
     def element(match):
         opening, _, inner, closing = match.groups()
-        if "<mjx-" in inner:
+        if "<math" in inner:
             pass
         elif _DELIMITED.search(inner):
             inner = _DELIMITED.sub(lambda m: next(chunks), inner)
@@ -219,7 +226,7 @@ def _substitute_math(text, typeset):
         return opening + inner + closing
 
     text = _MATH.sub(element, text)
-    return text.replace("</head>", f'<style id="MJX-CHTML-styles">{css}</style>\n</head>', 1)
+    return text.replace("</head>", f'<style id="ee3002-math-styles">{css}</style>\n</head>', 1)
 
 
 def _accessible(text):
@@ -244,7 +251,7 @@ class _SearchText:
         soup = BeautifulSoup(text, "html.parser")
         self.main = soup.find(attrs={"role": "main"})
         if self.main is not None:
-            for junk in self.main.select("script, style, .headerlink, mjx-math, nav, footer, "
+            for junk in self.main.select("script, style, .headerlink, nav, footer, "
                                          "button, .ee3002-explorer, .ee3002-anim svg"):
                 junk.decompose()
 
@@ -293,14 +300,20 @@ def _finish(app, exception):
     pages = sorted(p for p in outdir.rglob("*.html")
                    if not any(part.startswith("_") for part in p.relative_to(outdir).parts))
     texts = {page: page.read_text(encoding="utf-8") for page in pages}
+    _lean_theme_script(outdir)
     typeset = _typeset_pages(texts, outdir)
-    search = {}
+    leans = {}
     for page, text in texts.items():
         lean = _WIDGET_STATE.sub("", _FONTAWESOME_JS.sub("", text))
         lean = _MATHJAX_CONFIG.sub("", _MATHJAX_JS.sub("", lean))
         if page in typeset:
             lean = _substitute_math(lean, typeset[page])
-        lean = _accessible(lean)
+        leans[page] = _accessible(lean)
+    # every page's formulas, also those typeset by an earlier build
+    version = _subset_font(outdir, leans.values())
+    search = {}
+    for page, text in texts.items():
+        lean = _font_link(leans[page], page, outdir, version)
         if lean != text:
             page.write_text(lean, encoding="utf-8")
         if page.name not in ("search.html", "genindex.html"):
@@ -308,6 +321,106 @@ def _finish(app, exception):
     (outdir / SEARCH_TEXT).write_text(
         _SEARCH_JS % json.dumps(search, ensure_ascii=False, separators=(",", ":")),
         encoding="utf-8")
+
+
+_MATH_ELEMENT = re.compile(r"<math\b.*?</math>", re.DOTALL)
+_TAG = re.compile(r"<[^>]*>")
+_FONT_URL = re.compile(r"url\('[^']*ee3002-math/STIXTwoMath[^']*'\)")
+#: Characters the browser draws from the maths font that a formula's text
+#: may not hold: a single-letter <mi> is drawn in the font's mathematical
+#: italic (MathML Core's text-transform: math-auto), Latin and Greek, and
+#: a square root's sign.
+_FONT_ALWAYS = (set(range(0x20, 0x7F)) | set(range(0x1D434, 0x1D468)) | {0x210E, 0x1D6A4, 0x1D6A5}
+                | set(range(0x1D6E2, 0x1D71C)) | {0x221A})
+
+
+def _subset_font(outdir, texts):
+    """Write the maths font cut to the characters of the book's formulas
+    (and _FONT_ALWAYS), its MATH table kept (stretchy fences, radicals and
+    accents keep their size variants); returns a digest of it for its URL,
+    or None when no page has a formula.  Measured: the whole STIX Two Math is
+    403 KB (woff2), which took about 2 s of a phone's simulated 4G, and its
+    late arrival re-laid out the formulas on screen (Lighthouse CLS 0.09 on
+    the quarter-car page); cut, it is about 33 kB (CLS 0.00).  WOFF
+    (zlib), not WOFF2: fontTools writes WOFF2 only with brotli installed."""
+    import hashlib
+
+    from fontTools import subset
+    from fontTools.ttLib import TTFont
+
+    chars = set()
+    for text in texts:
+        for formula in _MATH_ELEMENT.finditer(text):
+            chars |= set(htmllib.unescape(_TAG.sub("", formula.group(0))))
+    if not chars:
+        return None
+    if not FONT_SOURCE.is_file():
+        raise ExtensionError(f"ee3002_book: {FONT_SOURCE} is missing: run ./dev setup (npm ci)")
+    options = subset.Options()
+    options.flavor = "woff"
+    options.layout_features = ["*"]
+    options.notdef_outline = True
+    font = TTFont(FONT_SOURCE)
+    cutter = subset.Subsetter(options)
+    cutter.populate(unicodes={ord(c) for c in chars} | _FONT_ALWAYS)
+    cutter.subset(font)
+    if "MATH" not in font:
+        raise ExtensionError("ee3002_book: the maths font lost its MATH table when cut")
+    target = outdir / FONT
+    target.parent.mkdir(parents=True, exist_ok=True)
+    font.flavor = "woff"
+    font.save(target)
+    return hashlib.sha1(target.read_bytes()).hexdigest()[:8]
+
+
+def _font_link(text, page, outdir, version):
+    """A page with formulas names the maths font of this build (a digest in
+    its URL: a cached older cut may lack a character).  Not preloaded:
+    measured, a preload (written by a script, since Chromium refuses a font
+    preload from file://) moved Lighthouse's simulated first paint from 2.0
+    to 2.9 s; cut to about 33 kB the font arrives right after the
+    stylesheets anyway (CLS 0.00-0.01)."""
+    if version is None or not _FONT_URL.search(text):
+        return text
+    url = os.path.relpath(outdir / FONT, page.parent).replace(os.sep, "/") + f"?v={version}"
+    return _FONT_URL.sub(f"url('{url}')", text)
+
+
+#: pydata-sphinx-theme's tab stops for scrolling code and outputs
+#: (``addTabStopsToScrollableElements``), as its minified script has it: on
+#: load it reads each block's width and writes its tabIndex in turn, so that
+#: every read lays the page out again.  Lighthouse's trace of the notebook
+#: pages (mobile, 4x CPU slowdown): 250-390 ms in one task, style and layout.
+_THEME_TAB_STOPS = re.compile(
+    r'const e=\(\)=>\{document\.querySelectorAll\((\["pre",[^\]]*\]\.join\(", "\))\)'
+    r'\.forEach\(e=>\{e\.tabIndex=e\.scrollWidth>e\.clientWidth\|\|e\.scrollHeight>e\.clientHeight\?0:-1\}\)\}'
+    r',t=_\(e,300\);(.*?),e\(\)\}')
+#: The same done with every read before any write and only changed values
+#: written, the first time when the page is idle (the keyboard needs these
+#: tab stops only once the reader starts to use it).
+_THEME_TAB_STOPS_LEAN = (
+    'const e=()=>{{const s=Array.from(document.querySelectorAll({selector})),'
+    'v=s.map(e=>e.scrollWidth>e.clientWidth||e.scrollHeight>e.clientHeight?0:-1);'
+    's.forEach((e,i)=>{{if(e.tabIndex!==v[i])e.tabIndex=v[i]}})}},t=_(e,300);{rest},'
+    '(window.requestIdleCallback||setTimeout)(e,{{timeout:2000}})}}')
+
+
+def _lean_theme_script(outdir):
+    """Rewrite the theme's tab-stop function in the copied script (see
+    _THEME_TAB_STOPS); a theme whose script no longer matches fails the
+    build, so that the change is looked at."""
+    script = outdir / "_static" / "scripts" / "pydata-sphinx-theme.js"
+    if not script.is_file():
+        return
+    text = script.read_text(encoding="utf-8")
+    if "requestIdleCallback||setTimeout)(e,{timeout:2000})" in text:
+        return
+    lean, count = _THEME_TAB_STOPS.subn(
+        lambda m: _THEME_TAB_STOPS_LEAN.format(selector=m.group(1), rest=m.group(2)), text)
+    if count != 1:
+        raise ExtensionError("ee3002_book: pydata-sphinx-theme.js changed: its tab-stop "
+                             "function (addTabStopsToScrollableElements) was not found")
+    script.write_text(lean, encoding="utf-8")
 
 
 def _version():

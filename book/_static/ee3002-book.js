@@ -1,24 +1,42 @@
-// Display formulas wider than their column scroll sideways (the theme's
-// `div.math mjx-container {overflow: auto}`; on a phone, many do).  A
-// keyboard user must be able to focus a scrolling formula to scroll it,
-// and only those: the others stay out of the tab order.  This is what the
-// theme's own script does for code blocks and cell outputs, run at the
-// same moments (load, resize) so that the layout is read once.
+// Display formulas wider than their column scroll sideways (native MathML:
+// `div.math > math {overflow-x: auto}` in ee3002-book.css; on a phone, many
+// do).  A keyboard user must be able to focus a scrolling formula to scroll
+// it, and only those: the others stay out of the tab order.  The formula
+// keeps its own role (math), which screen readers read on focus.
+//
+// Reading a formula's width lays it out, and the article's sections far from
+// the viewport skip layout (content-visibility, ee3002-book.css): measured in
+// a Lighthouse trace of a notebook page (4x CPU slowdown), checking every
+// formula at once took 130-270 ms in one task, most of the page's blocking
+// time.  So the check runs when the page is idle, a few formulas at a time,
+// all reads before all writes; again after a resize or once the maths font
+// has arrived (it widens formulas).
 (function () {
   "use strict";
-  function update() {
-    document.querySelectorAll('div.math mjx-container[display="true"]').forEach(function (box) {
-      var scrolls = box.scrollWidth > box.clientWidth + 1;
-      if (scrolls && !box.hasAttribute("tabindex")) {
-        box.setAttribute("tabindex", "0");
-        box.setAttribute("role", "group");
-        box.setAttribute("aria-label", "formula, scrolls sideways");
-      } else if (!scrolls && box.getAttribute("tabindex") === "0") {
-        box.removeAttribute("tabindex");
-        box.removeAttribute("role");
-        box.removeAttribute("aria-label");
-      }
+  var idle = window.requestIdleCallback || function (callback) {
+    return setTimeout(function () { callback({timeRemaining: function () { return 8; }}); }, 1);
+  };
+  var queue = [], scheduled = false;
+  function work(deadline) {
+    scheduled = false;
+    var changes = [];
+    do {
+      var box = queue.shift();
+      if (box && box.isConnected) changes.push([box, box.scrollWidth > box.clientWidth + 1]);
+    } while (queue.length && deadline.timeRemaining() > 2);
+    changes.forEach(function (change) {
+      var box = change[0];
+      if (change[1] && !box.hasAttribute("tabindex")) box.setAttribute("tabindex", "0");
+      else if (!change[1] && box.getAttribute("tabindex") === "0") box.removeAttribute("tabindex");
     });
+    if (queue.length) schedule();
+  }
+  function schedule() {
+    if (!scheduled) { scheduled = true; idle(work, {timeout: 2000}); }
+  }
+  function update() {
+    queue = Array.prototype.slice.call(document.querySelectorAll('div.math > math[display="block"]'));
+    schedule();
   }
   var timer = 0;
   window.addEventListener("resize", function () {
@@ -27,6 +45,7 @@
   });
   if (document.readyState === "complete") update();
   else window.addEventListener("load", update);
-  // the formulas' web fonts can arrive after load and widen a formula
-  if (document.fonts && document.fonts.ready) document.fonts.ready.then(update);
+  if (document.fonts && document.fonts.ready) document.fonts.ready.then(function () {
+    if (document.readyState === "complete") update();
+  });
 })();

@@ -102,9 +102,9 @@ def test_first_slider_within_15_presses(watched, site, page):
 def test_navigation_in_tab_order_and_formulas_out(watched, site, page):
     view = load(watched, site, page)
     state = view.page.evaluate("""() => ({
-      formulas: document.querySelectorAll('mjx-container').length,
+      formulas: document.querySelectorAll('math').length,
       // a formula that scrolls sideways must be focusable (to scroll it), no other
-      focusableFormulas: Array.from(document.querySelectorAll('mjx-container, mjx-container *'))
+      focusableFormulas: Array.from(document.querySelectorAll('math, math *'))
         .filter(el => el.tabIndex >= 0 && !(el.scrollWidth > el.clientWidth + 1)).length,
       navLinks: Array.from(document.querySelectorAll('nav.bd-docs-nav a'))
         .filter(a => a.tabIndex >= 0 && a.offsetParent !== null).length,

@@ -19,12 +19,17 @@ PAGES = sorted(str(p.relative_to(SITE)) for p in SITE.rglob("*.html")
                ) if SITE.exists() else []
 
 LOADED_JS = """async () => {
-  if (window.MathJax && MathJax.startup && MathJax.startup.promise) await MathJax.startup.promise;
+  await document.fonts.ready;
   const images = Array.from(document.images);
   return {
+    // maths is MathML typeset at build time (book/_ext/typeset_math.js)
     math: document.querySelectorAll('.math, span.math, div.math').length,
-    typeset: document.querySelectorAll('mjx-container').length,
-    mathErrors: document.querySelectorAll('mjx-merror, .MathJax_Error').length,
+    typeset: document.querySelectorAll('.math > math').length,
+    raw: Array.from(document.querySelectorAll('.math')).filter(m => !m.querySelector('math'))
+      .map(m => m.textContent.slice(0, 60)),
+    mathErrors: document.querySelectorAll('merror, .temml-error, mjx-container').length,
+    // the site's own maths font, served and loaded
+    mathFont: Array.from(document.fonts).filter(f => f.family.includes('STIX2')).map(f => f.status),
     images: images.length,
     broken: images.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src.slice(0, 80)),
     explorers: document.querySelectorAll('.ee3002-explorer').length,
@@ -50,9 +55,41 @@ def test_page_is_offline_error_free_typeset_and_complete(watched, site, screensh
     assert view.console_errors == [], f"{page}: console errors {view.console_errors[:5]}"
     assert state["broken"] == [], f"{page}: images not loaded {state['broken']}"
     if state["math"]:
+        assert state["raw"] == [], f"{page}: math not typeset {state['raw'][:3]}"
         assert state["typeset"] >= state["math"], f"{page}: math not typeset {state}"
-    assert state["mathErrors"] == 0, f"{page}: MathJax errors"
+        assert state["mathFont"] == ["loaded"], f"{page}: the maths font {state['mathFont']}"
+    assert state["mathErrors"] == 0, f"{page}: maths errors (or left-over MathJax)"
     assert state["unmounted"] == 0, f"{page}: an explorer did not mount"
+
+
+def test_maths_font_holds_every_character_of_the_formulas():
+    """The build cuts STIX Two Math to the book's characters (ee3002_book's
+    _subset_font): every character of every page's formulas must be in the
+    cut, and its MATH table (stretchy fences, radicals, accents) kept."""
+    import html
+    import re
+
+    from fontTools.ttLib import TTFont
+
+    font_file = SITE / "_static" / "ee3002-math" / "STIXTwoMath.woff"
+    assert font_file.is_file(), "the build wrote no maths font"
+    font = TTFont(font_file)
+    assert "MATH" in font
+    cmap = font.getBestCmap()
+    formulas, missing = 0, {}
+    for page in PAGES:
+        for formula in re.finditer(r"<math\b.*?</math>", (SITE / page).read_text(encoding="utf-8"),
+                                   re.DOTALL):
+            formulas += 1
+            text = html.unescape(re.sub(r"<[^>]*>", "", formula.group(0)))
+            for char in text:
+                if not char.isspace() and ord(char) not in cmap:
+                    missing.setdefault(char, page)
+    assert formulas > 500, f"only {formulas} formulas in the built pages"
+    assert missing == {}, f"characters missing from the maths font: {missing}"
+    # a single-letter <mi> is drawn in mathematical italic (MathML Core)
+    assert ord("\N{MATHEMATICAL ITALIC SMALL X}") in cmap
+    assert ord("\N{MATHEMATICAL ITALIC SMALL THETA}") in cmap
 
 
 EXPLORER_PAGES = [p for p in PAGES if p.startswith("notebooks/")]
