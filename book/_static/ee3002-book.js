@@ -43,9 +43,20 @@
     clearTimeout(timer);
     timer = setTimeout(update, 300);
   });
-  if (document.readyState === "complete") update();
-  else window.addEventListener("load", update);
+  // Sections skipped while the page loaded (ee3002-book.css) are laid out
+  // for good when the page is idle, one a task; then the formulas are checked.
+  function layOut(deadline) {
+    var section = document.querySelector(".bd-article > section > section:not(.ee3002-laid-out)");
+    if (!section) { update(); return; }
+    section.classList.add("ee3002-laid-out");
+    void section.offsetHeight;
+    idle(layOut, {timeout: 2000});
+  }
+  function start() { idle(layOut, {timeout: 2000}); }
+  if (document.readyState === "complete") start();
+  else window.addEventListener("load", start);
   if (document.fonts && document.fonts.ready) document.fonts.ready.then(function () {
-    if (document.readyState === "complete") update();
+    if (document.readyState === "complete" && !document.querySelector(
+      ".bd-article > section > section:not(.ee3002-laid-out)")) update();
   });
 })();

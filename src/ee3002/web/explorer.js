@@ -1090,6 +1090,7 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
     let result = null;
 
     function update() {
+      if (!views) { draw(); return; }
       const values = Object.assign({tied: state.tied}, state.values);
       result = evaluate(spec, values, state.span);
       const {time, y, numbers, t_final: tf} = result;
@@ -1166,7 +1167,7 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       }
     }
 
-    function reset() {
+    function defaults() {
       rows.forEach((r, i) => {
         state.values[r.s.name] = r.s.default;
         r.input.value = toPosition(r.s, r.s.default);
@@ -1177,6 +1178,10 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       state.span = null;
       spanInput.value = "";
       showTie();
+    }
+
+    function reset() {
+      defaults();
       update();
     }
 
@@ -1194,14 +1199,27 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       update();
     }
 
-    build();
-    reset();
+    // The first draw (plots, key numbers) waits until the explorer comes
+    // within a screen of the viewport or the page is idle, whichever is
+    // first; a slider, an API call or the key numbers' reader never waits
+    // (update() draws at once).  Measured: drawn while the page was parsed,
+    // each explorer was a 100-850 ms task under Lighthouse's 4x CPU
+    // slowdown, ahead of the first paint.
+    let pending = null;
+    function draw() {
+      if (pending) pending();
+      if (views) return;
+      build();
+      update();
+      watchSize();
+    }
     // Size containment makes the box a relayout boundary: a slider move then
     // lays out the explorer alone, not the whole page.  The box's height
     // follows its content through a ResizeObserver (run before paint); a
     // width change of over 15 % rebuilds the plots at the new size, so that
     // their text stays 12 px on screen.
-    if (typeof ResizeObserver === "function") {
+    function watchSize() {
+      if (typeof ResizeObserver !== "function") return;
       new ResizeObserver(entries => {
         box.style.height = entries[entries.length - 1].contentRect.height + "px";
         box.classList.add("ee-sized");
@@ -1212,7 +1230,22 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
         if (w && Math.abs(w - lastWidth) > 0.15 * lastWidth) { lastWidth = w; build(); update(); }
       }).observe(element);
     }
-    return {update, reset, set, values: () => Object.assign({tied: state.tied, span: state.span}, state.values), result: () => result};
+    defaults();
+    const win = doc.defaultView;
+    if (win && typeof win.IntersectionObserver === "function") {
+      const near = new win.IntersectionObserver(entries => {
+        if (entries.some(e => e.isIntersecting)) draw();
+      }, {rootMargin: "100% 0px"});
+      near.observe(element);
+      const idle = win.requestIdleCallback ? win.requestIdleCallback(draw, {timeout: 3000}) : win.setTimeout(draw, 300);
+      pending = () => {
+        pending = null;
+        near.disconnect();
+        if (win.requestIdleCallback) win.cancelIdleCallback(idle); else win.clearTimeout(idle);
+      };
+    } else draw();
+    return {update, reset, set, values: () => Object.assign({tied: state.tied, span: state.span}, state.values),
+      result: () => { if (!views) draw(); return result; }};
   }
 
   const api = {mount, evaluate, keyNumbers, roots, expm, toValue, toPosition, engineering, plain,
