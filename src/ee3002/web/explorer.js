@@ -1200,11 +1200,12 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
     }
 
     // The first draw (plots, key numbers) waits until the explorer comes
-    // within a screen of the viewport or the page is idle, whichever is
-    // first; a slider, an API call or the key numbers' reader never waits
-    // (update() draws at once).  Measured: drawn while the page was parsed,
-    // each explorer was a 100-850 ms task under Lighthouse's 4x CPU
-    // slowdown, ahead of the first paint.
+    // within a screen of the viewport or the page has loaded (then one task
+    // an explorer), whichever is first; a slider or an API call never waits
+    // (update() draws at once), and the key numbers are in the page once it
+    // has loaded.  Measured: drawn while the page was parsed, each explorer
+    // was a 100-850 ms task under Lighthouse's 4x CPU slowdown, ahead of the
+    // first paint (simulated first paint 2.9-3.2 s against 1.8-2.1 s).
     let pending = null;
     function draw() {
       if (pending) pending();
@@ -1237,11 +1238,14 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
         if (entries.some(e => e.isIntersecting)) draw();
       }, {rootMargin: "100% 0px"});
       near.observe(element);
-      const idle = win.requestIdleCallback ? win.requestIdleCallback(draw, {timeout: 3000}) : win.setTimeout(draw, 300);
+      let timer = 0;
+      const later = () => { timer = win.setTimeout(draw, 0); };
+      if (doc.readyState === "complete") later(); else win.addEventListener("load", later);
       pending = () => {
         pending = null;
         near.disconnect();
-        if (win.requestIdleCallback) win.cancelIdleCallback(idle); else win.clearTimeout(idle);
+        win.removeEventListener("load", later);
+        win.clearTimeout(timer);
       };
     } else draw();
     return {update, reset, set, values: () => Object.assign({tied: state.tied, span: state.span}, state.values),
