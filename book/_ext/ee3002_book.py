@@ -50,6 +50,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import pydata_sphinx_theme
 from sphinx.errors import ExtensionError
 
 HERE = Path(__file__).resolve().parent
@@ -311,6 +312,8 @@ def _finish(app, exception):
         leans[page] = _accessible(lean)
     # every page's formulas, also those typeset by an earlier build
     version = _subset_font(outdir, leans.values())
+    _subset_icons(outdir, [*leans.values(), *(p.read_text(encoding="utf-8") for p in
+                                               outdir.rglob("*.html") if p not in leans)])
     search = {}
     for page, text in texts.items():
         lean = _font_link(leans[page], page, outdir, version)
@@ -371,6 +374,55 @@ def _subset_font(outdir, texts):
     font.flavor = "woff"
     font.save(target)
     return hashlib.sha1(target.read_bytes()).hexdigest()[:8]
+
+
+#: The theme's icon fonts (Font Awesome 6), as the theme ships them.
+ICON_SOURCE = Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / \
+    "static" / "vendor" / "fontawesome" / "webfonts"
+ICON_FONTS = ("fa-solid-900.woff2", "fa-regular-400.woff2", "fa-brands-400.woff2")
+_ICON_CLASS = re.compile(r"\bfa-[a-z0-9-]+")
+_ICON_RULE = re.compile(r'((?:\.fa-[a-z0-9-]+:(?:before|after),?)+)\{content:"\\([0-9a-f]+)"\}')
+
+
+def _subset_icons(outdir, texts):
+    """Cut the theme's icon fonts, in place in the site, to the icons its
+    pages use (a class ``fa-NAME`` whose rule in the theme's stylesheet
+    gives the glyph).  Measured: the solid font alone is 156 kB (woff2),
+    requested as soon as the navbar's icons are laid out, before the first
+    paint, and on Lighthouse's simulated slow 4G it moved the first paint
+    of most notebook pages from 2.0 to 3.0 s; the book uses about 25
+    icons.  From the theme's own files each build (Sphinx copies them over
+    the cut ones again)."""
+    from fontTools import subset
+    from fontTools.ttLib import TTFont
+
+    css = outdir / "_static" / "styles" / "pydata-sphinx-theme.css"
+    if not css.is_file():
+        return
+    used = set()
+    for text in texts:
+        used |= set(_ICON_CLASS.findall(text))
+    codepoints = set()
+    for rule in _ICON_RULE.finditer(css.read_text(encoding="utf-8")):
+        names = {name.split(":")[0][1:] for name in rule.group(1).split(",")}
+        if names & used:
+            codepoints.add(int(rule.group(2), 16))
+    if not codepoints:
+        raise ExtensionError("ee3002_book: no icon of the theme's stylesheet found on the "
+                             "pages: has pydata-sphinx-theme changed its Font Awesome?")
+    for name in ICON_FONTS:
+        target = outdir / "_static" / "vendor" / "fontawesome" / "webfonts" / name
+        if not (ICON_SOURCE / name).is_file() or not target.is_file():
+            continue
+        options = subset.Options()
+        options.flavor = "woff2"
+        options.notdef_outline = True
+        font = TTFont(ICON_SOURCE / name)
+        cutter = subset.Subsetter(options)
+        cutter.populate(unicodes=codepoints & set(font.getBestCmap()))
+        cutter.subset(font)
+        font.flavor = "woff2"
+        font.save(target)
 
 
 def _font_link(text, page, outdir, version):

@@ -32,6 +32,10 @@ LOADED_JS = """async () => {
     mathFont: Array.from(document.fonts).filter(f => f.family.includes('STIX2')).map(f => f.status),
     images: images.length,
     broken: images.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src.slice(0, 80)),
+    // the theme's icons: the glyph each one's ::before asks for
+    icons: Array.from(document.querySelectorAll('[class*="fa-"]'))
+      .map(el => getComputedStyle(el, '::before').content)
+      .filter(c => c && c !== 'none' && c !== 'normal').map(c => c.replace(/"/g, '').codePointAt(0)),
     explorers: document.querySelectorAll('.ee3002-explorer').length,
     unmounted: document.querySelectorAll('.ee3002-explorer:not(:has(input[type=range]))').length,
   };
@@ -60,6 +64,19 @@ def test_page_is_offline_error_free_typeset_and_complete(watched, site, screensh
         assert state["mathFont"] == ["loaded"], f"{page}: the maths font {state['mathFont']}"
     assert state["mathErrors"] == 0, f"{page}: maths errors (or left-over MathJax)"
     assert state["unmounted"] == 0, f"{page}: an explorer did not mount"
+    # the build cuts the icon fonts to the icons the pages use (ee3002_book's
+    # _subset_icons): every icon the browser shows must still have its glyph
+    lost = {hex(c) for c in state["icons"] if c >= 0xE000 and c not in icon_glyphs()}
+    assert state["icons"] and not lost, f"{page}: icons without a glyph {lost}"
+
+
+def icon_glyphs():
+    """Codepoints of the icon fonts as the site serves them."""
+    from fontTools.ttLib import TTFont
+
+    fonts = sorted((SITE / "_static" / "vendor" / "fontawesome" / "webfonts").glob("*.woff2"))
+    assert fonts, "the site serves no icon font"
+    return set().union(*((TTFont(f).getBestCmap() or {}) for f in fonts))
 
 
 def test_maths_font_holds_every_character_of_the_formulas():

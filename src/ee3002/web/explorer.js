@@ -189,7 +189,8 @@
         // err^(-1/8) by square roots: Math.pow took a sixth of the time
         const factor = 0.9 / Math.sqrt(Math.sqrt(Math.sqrt(err)));
         if (--budget < 0) return false;
-        if (!(err <= 1)) {  // rejected (or NaN): shrink and retry
+        // rejected (or NaN): shrink and retry
+        if (!(err <= 1)) {
           h = hs * (Number.isFinite(err) ? Math.max(0.2, factor) : 0.2);
           if (!(h > 1e-14 * Math.max(Math.abs(t), Math.abs(ti)))) return false;
           continue;
@@ -202,7 +203,8 @@
         t = last ? ti : t + hs;
         h = last ? Math.max(h, hs * grow) : hs * grow;
       }
-      if (sample(i, x) === false) return true;  // stopped by the caller
+      // stopped by the caller
+      if (sample(i, x) === false) return true;
     }
     return true;
   }
@@ -649,11 +651,11 @@
       out.push(`oscillates without decaying (poles on the jω axis) at ${e(n.frequency, "rad/s")} (${e(n.frequency / (2 * Math.PI), "Hz")})`);
     } else if (kind === "unstable") out.push("unstable: a pole in the right half plane, the response grows without bound");
     else if (kind === "saturates") out.push(`saturates: reaches the ${e(n.steady_state, unit)} rail at t = ${e(n.saturation_time, "s")} and stays there`);
+    // a peak faster than the grid (the motor's current): not when within it
     if (kind !== "flat" && kind !== "static" && n.peak !== null) {
-      const dt = n.t_final / 1000;  // a peak faster than the grid: not when within it
-      out[out.length - 1] += n.peak_time > 0 && n.peak_time <= dt * (1 + 1e-9)
-        ? `; peak ${e(n.peak, unit)} within the first sample interval (t ≤ ${e(dt, "s")})`
-        : `; peak ${e(n.peak, unit)} at t = ${e(n.peak_time, "s")}`;
+      const dt = n.t_final / 1000;
+      out[out.length - 1] += `; peak ${e(n.peak, unit)} ` + (n.peak_time > 0 && n.peak_time <= dt * (1 + 1e-9)
+        ? `within the first sample interval (t ≤ ${e(dt, "s")})` : `at t = ${e(n.peak_time, "s")}`);
     }
     if (n.stop_time !== null && n.stop_time !== undefined) out[out.length - 1] = `${meaning || "the curve left its bound"}: it stops at t = ${e(n.stop_time, "s")}`;
     const upper = n.poles.filter(p => p[1] >= 0);
@@ -837,7 +839,8 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       }
       return t;
     }
-    function set(axis, list) {  // list of [position px, label]
+    // list of [position px, label]
+    function set(axis, list) {
       const max = Math.max(list.length, ticks[axis].length, 12);
       for (let k = 0; k < max; k++) {
         const t = tick(axis, k), [at, label] = list[k] || [null, ""];
