@@ -63,8 +63,9 @@ sphinx:
     html_static_path: ["book/_static"]
     # Template overrides: lighter <head> scripts, an accessible search button.
     templates_path: ["book/_templates"]
-    # Maths is typeset at build time by MathJax in node (book/_ext/ee3002_book.py),
-    # which also removes this script tag; MathJax's fonts are served from _static.
+    # Maths is typeset at build time as MathML by Temml in node (book/_ext/ee3002_book.py),
+    # which also removes the MathJax script tag Sphinx writes; the site serves its
+    # maths font (STIX Two Math, cut to the book's characters) from _static.
     mathjax_path: mathjax/tex-chtml.js
     # No widget JavaScript from a CDN: explorers carry their own in-page
     # runtime in their text/html output, which the book prefers over the

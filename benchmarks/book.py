@@ -4,8 +4,8 @@ The book is built in a copy of the working tree (the files git tracks or
 would track, as they are on disk now) under ``CLONE`` (default
 ``/tmp/ee3002-bench-clone``), never in the repository's own ``_build``.  The
 copy uses the repository's ``.venv``, with ``PYTHONPATH`` pointing at the
-copy's ``src`` so that the notebooks import the copied package, and gets
-the git-ignored MathJax of ``book/_static/mathjax``.  The clean build
+copy's ``src`` so that the notebooks import the copied package, and a link
+to the repository's ``node_modules`` (the maths typesetter).  The clean build
 executes every notebook (``execute_notebooks: cache`` with an empty cache);
 the rebuild finds everything cached.
 """
@@ -27,7 +27,7 @@ BUILD = ["build", "-W", "-n", "--keep-going"]
 
 def copy_tree(target=CLONE):
     """Copy the working tree's tracked and untracked-but-not-ignored files
-    (plus MathJax) into `target`, replacing what was there except ``_build``."""
+    (and a link to node_modules) into `target`, replacing what was there except ``_build``."""
     listing = subprocess.run(["git", "ls-files", "-z", "--cached", "--others",
                               "--exclude-standard"], cwd=ROOT, check=True,
                              capture_output=True).stdout.decode().split("\0")
@@ -44,10 +44,11 @@ def copy_tree(target=CLONE):
         destination = target / name
         destination.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(source, destination)
-    mathjax = ROOT / "book" / "_static" / "mathjax"
-    if not (mathjax / "tex-chtml.js").exists():
-        raise RuntimeError("book/_static/mathjax is missing: run ./dev setup first")
-    shutil.copytree(mathjax, target / "book" / "_static" / "mathjax", dirs_exist_ok=True)
+    # the build typesets maths with the npm packages (book/_ext/typeset_math.js)
+    modules = ROOT / "node_modules"
+    if not (modules / "temml").is_dir():
+        raise RuntimeError("node_modules is missing: run ./dev setup first")
+    (target / "node_modules").symlink_to(modules, target_is_directory=True)
     return target
 
 
