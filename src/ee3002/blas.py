@@ -14,10 +14,12 @@ explorer's updates and :meth:`ee3002.system.Model.step` run single-threaded
 from __future__ import annotations
 
 import functools
+import threading
 
 __all__ = ["single_threaded"]
 
 _controller = None
+_held = threading.local()  # inside a held limit: the outermost call alone sets it
 
 
 def _one_thread():
@@ -44,7 +46,13 @@ def single_threaded(function):
     """
     @functools.wraps(function)
     def wrapper(*args, **kwargs):
-        with _one_thread():
+        if getattr(_held, "on", False):  # the explorer's evaluate calling Model.step
             return function(*args, **kwargs)
+        _held.on = True
+        try:
+            with _one_thread():
+                return function(*args, **kwargs)
+        finally:
+            _held.on = False
 
     return wrapper
