@@ -102,16 +102,24 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
 
 
 @contextlib.contextmanager
-def serve(site):
-    """Serve the directory `site` on 127.0.0.1; yields the base URL."""
-    handler = functools.partial(_QuietHandler, directory=str(site))
-    with socketserver.ThreadingTCPServer(("127.0.0.1", 0), handler) as server:
+def serving(server):
+    """Run `server` (a bound socketserver) in a thread; yields its base URL
+    and shuts it down after."""
+    with server:
         thread = threading.Thread(target=server.serve_forever, daemon=True)
         thread.start()
         try:
             yield f"http://127.0.0.1:{server.server_address[1]}"
         finally:
             server.shutdown()
+
+
+@contextlib.contextmanager
+def serve(site):
+    """Serve the directory `site` on 127.0.0.1; yields the base URL."""
+    handler = functools.partial(_QuietHandler, directory=str(site))
+    with serving(socketserver.ThreadingTCPServer(("127.0.0.1", 0), handler)) as url:
+        yield url
 
 
 @contextlib.contextmanager

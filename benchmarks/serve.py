@@ -21,6 +21,8 @@ import socketserver
 import threading
 from pathlib import Path
 
+from common import serving
+
 #: Types a static host compresses (fonts, PNG and WOFF2 are compressed already).
 COMPRESSIBLE = (".html", ".css", ".js", ".json", ".svg", ".txt", ".map", ".xml", ".ipynb",
                 ".md", ".ttf", ".otf", ".eot")
@@ -78,13 +80,8 @@ def serve_compressed(site, port=0):
     """Serve the directory `site` gzip-compressed on 127.0.0.1; yields the
     base URL."""
     handler = functools.partial(CompressingHandler, directory=str(site))
-    with _Server(("127.0.0.1", port), handler) as server:
-        thread = threading.Thread(target=server.serve_forever, daemon=True)
-        thread.start()
-        try:
-            yield f"http://127.0.0.1:{server.server_address[1]}"
-        finally:
-            server.shutdown()
+    with serving(_Server(("127.0.0.1", port), handler)) as url:
+        yield url
 
 
 def main(argv=None):
