@@ -239,9 +239,10 @@ def test_nonlinear_curve_stops_over_the_top_and_says_so():
     ("cruise_control", [{"m": 2000.0}, {"b": 5.0}, {"m": 1000.0}, {"b": 50.0}]),
 ])
 def test_layered_redraw_gives_the_pixels_of_a_fresh_draw(name, moves):
-    # Each update redraws only what changed over cached layers (ticks per set
-    # of limits, the static frame); the picture must be the one a new
-    # explorer draws from scratch at the same values.
+    # Each update redraws only what changed over cached layers (an axis's
+    # labels per set of its limits, the static frame); the picture must be
+    # the one a new explorer draws from scratch at the same values, and the
+    # one matplotlib draws of the whole figure.
     import io
 
     ex = step_explorer(name, views=("step", "poles", "bode"))
@@ -252,3 +253,8 @@ def test_layered_redraw_gives_the_pixels_of_a_fresh_draw(name, moves):
         ours, theirs = (plt.imread(io.BytesIO(e.image.value)) for e in (ex, fresh))
         assert ours.shape == theirs.shape
         assert np.array_equal(ours, theirs), f"{name} after {move}"
+        # and the figure drawn whole by matplotlib, no layer at all
+        layered = np.asarray(ex._canvas.buffer_rgba()).copy()
+        ex._canvas.draw()
+        whole = np.asarray(ex._canvas.buffer_rgba())
+        assert np.array_equal(layered, whole), f"{name} after {move}: whole draw"

@@ -31,9 +31,11 @@ __all__ = ["Explorer", "step_explorer", "evaluate"]
 #: Curve colours, as the page's (light theme).
 COLOURS = ("#1f77b4", "#d95f02", "#2ca02c", "#9467bd")
 DASHES = ("-", "--", ":", "-.")
-#: Rendered axis layers kept per explorer, by axis limits (about 1 MB each).
+#: Rendered layers kept per group of pieces (an axis's labels, a plot's grid,
+#: the pole-zero rings: see ``Explorer._render``), by what they depend on.
 AXIS_LAYERS = 8
 WIDEST_TICK = "\u22121000"   # what the layout leaves room for left of a plot
+WIDEST_POWER = r"$\mathdefault{10^{-10}}$"   # and under a log axis
 
 
 def parameter_values(description, values):
@@ -366,7 +368,7 @@ class Explorer:
     # ------------------------------------------------------------- drawing
     def _build_figure(self):
         from matplotlib.figure import Figure
-        from matplotlib.ticker import MaxNLocator
+        from matplotlib.ticker import MaxNLocator, NullLocator
 
         d = self.description
         views, plots = d["views"], d["plots"]
@@ -377,6 +379,7 @@ class Explorer:
         grid = self.figure.add_gridspec(rows, 3 if wide else 2,
                                         width_ratios=[1.6, 1.6, 1.25][:3 if wide else 2])
         self.step_axes, self._curves, self._units, self._names = [], [], [], []
+        self._grids = {}
         signals = {o["name"]: o for o in d["outputs"]}
         for k, group in enumerate(plots):
             ax = self.figure.add_subplot(grid[k, :2], sharex=self.step_axes[0] if k else None)
@@ -386,8 +389,8 @@ class Explorer:
             ax.set_ylabel(f"{names} [{unit}]" if unit else names)
             self._units.append(unit)
             self._names.append(names)
-            ax.grid(True, alpha=0.3)
             ax.yaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
+            self._add_grid(ax)
             for c, curve in enumerate(d["curves"]):
                 for j, name in enumerate(group):
                     label = curve["label"] if len(group) == 1 else \
@@ -419,15 +422,64 @@ class Explorer:
             phase = self.figure.add_subplot(grid[-1, 1], sharex=mag)
             for ax, label in ((mag, "|G(jω)| [dB]"), (phase, "phase [°]")):
                 ax.set_xscale("log")
+                ax.xaxis.set_minor_locator(NullLocator())  # minor lines: the grid's own
                 ax.set_xlabel("ω [rad/s]")
                 ax.set_ylabel(label)
-                ax.grid(True, alpha=0.3, which="both")
+                self._add_grid(ax)
             # phase ticks on multiples of 15°, 45° or 90°, as Bode plots are read
             phase.yaxis.set_major_locator(MaxNLocator(nbins=6, steps=[1, 1.5, 3, 4.5, 9, 10]))
             self.bode_axes = (mag, phase)
             self.bode_lines = (mag.plot([1, 10], [0, 0], color=COLOURS[0])[0],
                                phase.plot([1, 10], [0, 0], color=COLOURS[0])[0])
         self._canvas = None
+
+    def _add_grid(self, ax):
+        """Grid lines at the ticks, as one collection that :meth:`_draw`
+        fills, and no tick marks: the grid marks the ticks, as the page's
+        plots do.  With nothing of an axis inside the plot, an axis's
+        labels, the other axis's and the grid are cached apart
+        (:meth:`_render`), so a move that changes one axis's limits redraws
+        that axis alone; and one collection draws in a fraction of the time
+        of matplotlib's line per tick (the Bode axis's 2..9 lines of every
+        decade: 11 ms an axis with them, 4-5 ms without).  Measured with
+        every view, 20-40 slider moves across the ranges, median: bridged
+        tee 46 to 24 ms, DC motor 58 to 31-37 ms, gear motor 57 to 39-49 ms
+        (old and new run alternately on the 2-core machine)."""
+        from matplotlib import rcParams
+        from matplotlib.collections import LineCollection
+
+        ax.tick_params(which="both", bottom=False, left=False)
+        # 2 px more room under the plot than the default: the time labels'
+        # region then stays clear of the lowest value label's, and each is
+        # cached apart (the x labels' tops were 1.1 px from it)
+        ax.tick_params(axis="x", which="both", pad=rcParams["xtick.major.pad"] + 1.5)
+        grid = LineCollection([], colors=rcParams["grid.color"], alpha=0.3, zorder=0.5,
+                              linewidths=rcParams["grid.linewidth"])
+        ax.add_collection(grid, autolim=False)
+        self._grids[ax] = grid
+
+    def _set_grid(self, ax):
+        """The grid lines at the major ticks of both axes (and, on a log
+        axis, at 2..9 times each decade) within the limits."""
+        from matplotlib.ticker import LogLocator
+
+        (x0, x1), (y0, y1) = limits = ax.get_xlim(), ax.get_ylim()
+        grid = self._grids[ax]
+        if getattr(grid, "limits", None) == limits:
+            return
+        grid.limits = limits
+        xs = list(ax.xaxis.get_majorticklocs())
+        if ax.get_xscale() == "log":
+            xs += list(LogLocator(subs="auto").tick_values(x0, x1))
+        ys = ax.yaxis.get_majorticklocs()
+
+        def within(values, lo, hi):
+            tol = 1e-9 * abs(hi - lo)
+            return [v for v in values if lo - tol <= v <= hi + tol]
+
+        grid.set_segments(
+            [((x, y0), (x, y1)) for x in within(xs, x0, x1)]
+            + [((x0, y), (x1, y)) for y in within(ys, y0, y1)])
 
     def _draw(self):
         r = self.result
@@ -462,6 +514,8 @@ class Explorer:
                     lo = math.floor(float(finite.min()) / unit - 0.05) * unit
                     hi = math.ceil(float(finite.max()) / unit + 0.05) * unit
                     ax.set_ylim(lo, hi)
+        for ax in self._grids:
+            self._set_grid(ax)
 
     def _draw_pz(self, poles, zeros):
         ax = self.pz_axes
@@ -482,46 +536,81 @@ class Explorer:
                                          color="0.35"))
             self._pz_rings, self._pz_frame = rings, frame
         if not hasattr(self, "_pz_markers"):
+            # over the rings and their labels (text draws at zorder 3)
             self._pz_markers = [ax.plot([], [], linestyle="none", marker=m, ms=8, mfc="none",
-                                        mew=2, color=c)[0]
+                                        mew=2, color=c, zorder=4)[0]
                                 for m, c in (("x", COLOURS[1]), ("o", COLOURS[0]))]
-            ax.text(-1.05, -1.07, "left half plane: stable\nrings: |s| in rad/s",
-                    fontsize=7, color="0.35", va="bottom")
+            self._pz_note = ax.text(-1.05, -1.07, "left half plane: stable\nrings: |s| in rad/s",
+                                    fontsize=7, color="0.35", va="bottom")
         for marker, points in zip(self._pz_markers, (poles, zeros)):
             xy = np.array([desc.log_polar(p, frame) for p in points]).reshape(-1, 2)
             marker.set_data(xy[:, 0], xy[:, 1])
 
-    def _dynamic(self):
-        """Artists redrawn every update, and those redrawn when limits change."""
-        lines = list(self.lines)
+    def _pieces(self):
+        """What the layers cache, each apart: every axis of the step and
+        Bode plots (its tick labels and label), the grid inside each of
+        those plots, and the pole-zero map (its rings, which follow the
+        frame)."""
         axes = list(self.step_axes) + list(self.bode_axes or ())
+        pieces = [p for ax in axes for p in (ax.xaxis, ax.yaxis, self._grids[ax])]
+        if self.pz_axes is not None:
+            pieces.append(self.pz_axes)
+        return pieces
+
+    def _piece_artists(self, piece):
+        """A piece's artists in the order a whole draw draws them (by
+        zorder, then as added): the pole-zero map's note, which the rings
+        cross, is drawn with them."""
+        if piece is not self.pz_axes:
+            return [piece]
+        mine = {*getattr(self, "_pz_rings", []), getattr(self, "_pz_note", None)}
+        return sorted((a for a in piece.get_children() if a in mine), key=lambda a: a.zorder)
+
+    def _piece_key(self, piece):
+        """What a piece's pixels depend on: an axis's limits and label, a
+        grid's limits, the pole-zero map's frame."""
+        if piece is self.pz_axes:
+            return getattr(self, "_pz_frame", None)
+        if piece in self._grids.values():
+            return piece.limits
+        return tuple(piece.get_view_interval()), piece.label.get_text()
+
+    def _piece_box(self, piece, renderer):
+        """The region a piece draws in [px]: a grid's is its plot's (it is
+        clipped to it)."""
+        if piece in self._grids.values():
+            return piece.axes.bbox
+        return piece.get_tightbbox(renderer)
+
+    def _dynamic(self):
+        """Artists redrawn every update, in drawing order: curves, markers,
+        then the frames (spines)."""
+        lines = list(self.lines)
         if self.bode_axes:
             lines += list(self.bode_lines)
         if self.pz_axes is not None:
             lines += list(self._pz_markers)
-        axis_artists = [a for ax in axes for a in (ax.xaxis, ax.yaxis)]
-        axis_artists += list(getattr(self, "_pz_rings", []))
+        axes = list(self.step_axes) + list(self.bode_axes or ())
         spines = [sp for ax in axes for sp in ax.spines.values()]
-        return lines, axis_artists, spines
+        return lines, spines
 
     # The full draw of this figure is mostly the layout and rasterising of
     # text (~1 ms a tick label; 88 ms with step and poles views, measured).
-    # So it is drawn in layers: everything that never changes once (labels,
-    # legend, titles); each group of axes' ticks over it, once per set of
-    # that group's limits (the last AXIS_LAYERS kept per group: a slider
-    # move mostly changes one plot's limits, not all); then, every update,
-    # the curves and spines.  Groups are axes whose regions (ticks and
-    # labels) do not overlap, so restoring one never erases another.  The
-    # pixels are those of a full draw.
+    # So it is drawn in layers: everything that never changes once (titles,
+    # legend); each piece (an axis's tick labels and label, a plot's grid,
+    # the pole-zero map's rings) over it, once per value of what it depends
+    # on (the last AXIS_LAYERS kept per group: a slider move mostly changes
+    # some axes' limits, not all); then, every update, the curves and
+    # spines.  Pieces whose regions overlap form one group, restored
+    # together, so that restoring one never erases another.  The pixels
+    # are those of a full draw.
     def _groups(self, renderer):
         from matplotlib.transforms import Bbox
 
-        axes = list(self.step_axes) + list(self.bode_axes or ())
-        if self.pz_axes is not None:
-            axes.append(self.pz_axes)
+        pieces = self._pieces()
         boxes = [Bbox.from_extents(b.x0 - 1, b.y0 - 1, b.x1 + 1, b.y1 + 1) for b in
-                 (ax.get_tightbbox(renderer) for ax in axes)]
-        groups = [[k] for k in range(len(axes))]
+                 (self._piece_box(p, renderer) for p in pieces)]
+        groups = [[k] for k in range(len(pieces))]
         merged = True
         while merged:
             merged = False
@@ -536,7 +625,7 @@ class Explorer:
                 if merged:
                     break
         fig = self.figure.bbox
-        return [([axes[k] for k in g],
+        return [([pieces[k] for k in g],
                  Bbox.intersection(Bbox.union([boxes[k] for k in g]), fig) or fig)
                 for g in groups]
 
@@ -544,39 +633,37 @@ class Explorer:
         """The constrained layout, once, then frozen with the axis labels
         pinned where it put them; returns :meth:`_groups`.
 
-        Layout and groups are made with every tick label as wide as a plot
-        can show (``WIDEST_TICK``: values are scaled to a prefix, so at most
-        four digits and a sign): no later tick label reaches an axis label,
-        or reaches past the region that its group's layer restores (where a
-        sliver of it would stay behind).  Pinning the labels spares
-        matplotlib from measuring every tick label of an axis and its
-        siblings to place them at each redraw: an axis with its tick labels
-        draws in about half the time (dc_motor, every view: 20 to 10 ms a
-        step axis, 15 to 8 ms a Bode axis, median of 9 draws, measured on
-        the 2-core machine).
+        Layout and groups are made with a tick label at each end of every
+        axis, as wide as a plot can show (``WIDEST_TICK``: values are scaled
+        to a prefix, so at most four digits and a sign; ``WIDEST_POWER`` on
+        a log axis): no later
+        tick label reaches an axis label, or reaches past the region that
+        its group's layer restores (where a sliver of it would stay behind).
+        Pinning the labels spares matplotlib from measuring every tick label
+        of an axis and its siblings to place them at each redraw: an axis
+        with its tick labels draws in about half the time (dc_motor, every
+        view: 20 to 10 ms a step axis, 15 to 8 ms a Bode axis, median of 9
+        draws, measured on the 2-core machine).
         """
-        from matplotlib.ticker import FuncFormatter
+        from matplotlib.ticker import FixedLocator, FuncFormatter
 
-        widest = FuncFormatter(lambda value, position: WIDEST_TICK)
         axes = list(self.step_axes) + list(self.bode_axes or ())
-        kept = [(axis, axis.get_major_formatter())
+        kept = [(axis, axis.get_major_locator(), axis.get_major_formatter())
                 for ax in axes for axis in (ax.xaxis, ax.yaxis)]
-        for axis, _ in kept:
-            axis.set_major_formatter(widest)
+        for axis, _, _ in kept:
+            widest = WIDEST_POWER if axis.get_scale() == "log" else WIDEST_TICK
+            axis.set_major_formatter(FuncFormatter(lambda value, position, w=widest: w))
+            axis.set_major_locator(FixedLocator(axis.get_view_interval()))  # both ends
         canvas.draw()
         self.figure.set_layout_engine("none")  # the layout stays put
         groups = self._groups(canvas.get_renderer())
-        for axis, formatter in kept:
+        for axis, locator, formatter in kept:
+            axis.set_major_locator(locator)
             axis.set_major_formatter(formatter)
             label = axis.label                  # where that draw put it
             at = label.get_transform().transform(label.get_position())
             axis.set_label_coords(*axis.axes.transAxes.inverted().transform(at))
         return groups
-
-    def _axis_artists(self, ax):
-        if ax is self.pz_axes:
-            return list(getattr(self, "_pz_rings", []))
-        return [ax.xaxis, ax.yaxis]
 
     def _render(self):
         from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -587,9 +674,9 @@ class Explorer:
             self._group_list = self._lay_out(canvas)
             self._static = None
             self._layers = [{} for _ in self._group_list]
-        lines, axis_artists, spines = self._dynamic()
+        lines, spines = self._dynamic()
         if self._static is None:
-            hidden = lines + axis_artists + spines
+            hidden = lines + spines + [a for p in self._pieces() for a in self._piece_artists(p)]
             for artist in hidden:
                 artist.set_visible(False)
             try:
@@ -599,16 +686,14 @@ class Explorer:
                     artist.set_visible(True)
             self._static = canvas.copy_from_bbox(self.figure.bbox)
         canvas.restore_region(self._static)
-        for (axes, bbox), layers in zip(self._group_list, self._layers):
-            key = tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xlabel(), ax.get_ylabel())
-                        if ax is not self.pz_axes else getattr(self, "_pz_frame", None)
-                        for ax in axes)
+        for (pieces, bbox), layers in zip(self._group_list, self._layers):
+            key = tuple(self._piece_key(p) for p in pieces)
             if key in layers:
                 canvas.restore_region(layers[key])
                 continue
-            for ax in axes:
-                for artist in self._axis_artists(ax):
-                    ax.draw_artist(artist)
+            for piece in pieces:
+                for artist in self._piece_artists(piece):
+                    artist.axes.draw_artist(artist)
             layers[key] = canvas.copy_from_bbox(bbox)
             if len(layers) > AXIS_LAYERS:
                 layers.pop(next(iter(layers)))
@@ -690,7 +775,7 @@ def _png(rgba, level=1):
 
     return (b"\x89PNG\r\n\x1a\n"
             + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(rows.tobytes(), level)) + chunk(b"IEND", b""))
+            + chunk(b"IDAT", zlib.compress(rows, level)) + chunk(b"IEND", b""))
 
 
 def step_explorer(model, outputs=None, curves=None, t_final=None, steps=None, views=None,
