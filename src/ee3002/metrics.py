@@ -134,7 +134,10 @@ def key_numbers(time, y, systems, steps, rails=None, stopped=None):
     y = np.asarray(y, dtype=float)
     main = systems[0][1]
     active = [(name, g) for name, g in systems if steps.get(name, 0.0) != 0.0]
-    poles = _sorted_poles(np.concatenate([np.asarray(g.poles()) for _, g in (active or systems[:1])]))
+    # each active system's poles once (python-control's poles() builds a
+    # common denominator first: about 0.1 ms a call)
+    of = {id(g): np.asarray(g.poles()) for _, g in (active or systems[:1])}
+    poles = _sorted_poles(np.concatenate(list(of.values())))
     zeros = _sorted_poles(main.zeros())
     with warnings.catch_warnings(), np.errstate(divide="ignore", invalid="ignore"):
         warnings.simplefilter("ignore")
@@ -167,10 +170,10 @@ def key_numbers(time, y, systems, steps, rails=None, stopped=None):
         result.update(behaviour="oscillates", settled=False,
                       frequency=min(abs(p.imag) for p in poles if abs(p.real) <= eps < abs(p.imag)))
     elif _at_zero(poles, eps):
-        order = max(_at_zero(g.poles(), eps) for _, g in active)
+        order = max(_at_zero(of[id(g)], eps) for _, g in active)
         rate = 0.0
         for name, g in active:
-            if _at_zero(g.poles(), eps) == order:
+            if _at_zero(of[id(g)], eps) == order:
                 num, den = np.asarray(g.num[0][0], float), np.asarray(g.den[0][0], float)
                 rate += steps[name] * num[-1] / den[len(den) - 1 - order]
         result.update(behaviour="grows", settled=False, final_rate=float(rate), rate_order=order)
