@@ -379,7 +379,7 @@ class Explorer:
         grid = self.figure.add_gridspec(rows, 3 if wide else 2,
                                         width_ratios=[1.6, 1.6, 1.25][:3 if wide else 2])
         self.step_axes, self._curves, self._units, self._names = [], [], [], []
-        self._grids = {}
+        self._grids, self._grid_limits = {}, {}   # {axes: grid}, {grid: its limits}
         signals = {o["name"]: o for o in d["outputs"]}
         for k, group in enumerate(plots):
             ax = self.figure.add_subplot(grid[k, :2], sharex=self.step_axes[0] if k else None)
@@ -465,9 +465,9 @@ class Explorer:
 
         (x0, x1), (y0, y1) = limits = ax.get_xlim(), ax.get_ylim()
         grid = self._grids[ax]
-        if getattr(grid, "limits", None) == limits:
+        if self._grid_limits.get(grid) == limits:
             return
-        grid.limits = limits
+        self._grid_limits[grid] = limits
         xs = list(ax.xaxis.get_majorticklocs())
         if ax.get_xscale() == "log":
             xs += list(LogLocator(subs="auto").tick_values(x0, x1))
@@ -571,8 +571,8 @@ class Explorer:
         grid's limits, the pole-zero map's frame."""
         if piece is self.pz_axes:
             return getattr(self, "_pz_frame", None)
-        if piece in self._grids.values():
-            return piece.limits
+        if piece in self._grid_limits:
+            return self._grid_limits[piece]
         return tuple(piece.get_view_interval()), piece.label.get_text()
 
     def _piece_box(self, piece, renderer):
@@ -636,14 +636,13 @@ class Explorer:
         Layout and groups are made with a tick label at each end of every
         axis, as wide as a plot can show (``WIDEST_TICK``: values are scaled
         to a prefix, so at most four digits and a sign; ``WIDEST_POWER`` on
-        a log axis): no later
-        tick label reaches an axis label, or reaches past the region that
-        its group's layer restores (where a sliver of it would stay behind).
-        Pinning the labels spares matplotlib from measuring every tick label
-        of an axis and its siblings to place them at each redraw: an axis
-        with its tick labels draws in about half the time (dc_motor, every
-        view: 20 to 10 ms a step axis, 15 to 8 ms a Bode axis, median of 9
-        draws, measured on the 2-core machine).
+        a log axis): no later tick label reaches an axis label, or reaches
+        past the region that its group's layer restores (where a sliver of
+        it would stay behind).  Pinning the labels spares matplotlib from
+        measuring every tick label of an axis and its siblings to place them
+        at each redraw: an axis with its tick labels draws in about half the
+        time (dc_motor, every view: 20 to 10 ms a step axis, 15 to 8 ms a
+        Bode axis, median of 9 draws, measured on the 2-core machine).
         """
         from matplotlib.ticker import FixedLocator, FuncFormatter
 
