@@ -107,8 +107,12 @@ def watched(browser):
 @pytest.fixture
 def screenshot():
     """``screenshot(page, name)`` keeps a full-page screenshot under
-    test-artifacts/screenshots (git-ignored)."""
+    test-artifacts/screenshots (git-ignored), for people to look at; none
+    with ``EE3002_SCREENSHOTS=0``, which ``.ci/run`` sets (a CI run's clone
+    is thrown away, and the 149 screenshots cost about 1.3 s each)."""
     def take(page, name):
+        if os.environ.get("EE3002_SCREENSHOTS", "1") == "0":
+            return
         ARTIFACTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(ARTIFACTS / f"{name}.png"), full_page=True)
     return take
