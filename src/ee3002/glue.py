@@ -113,6 +113,13 @@ def si(value, unit, digits=3):
     return engineering(value, unit, digits)
 
 
+def _check_name(name, example, parameter="name"):
+    """A glue name must be a Python identifier: else a ValueError naming
+    `parameter`, its value and an `example`."""
+    if not (isinstance(name, str) and name.isidentifier()):
+        raise ValueError(f"{parameter} = {name!r} must be a Python identifier, e.g. '{example}'")
+
+
 def _glue(name, text):
     """Glue `text` under `name` (not displayed), its spaces non-breaking:
     a sentence never breaks a number from its unit ("5" at a line's end,
@@ -165,8 +172,7 @@ def text(name, value, unit="", digits=3, glue=True, prefix=True):
     >>> text("notch", 503.3, "Hz", digits=1, glue=False), text("tau", 6.875e-7, "s", 1, False)
     ('500 Hz', '700 ns')
     """
-    if not (isinstance(name, str) and name.isidentifier()):
-        raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'pend_period'")
+    _check_name(name, "pend_period")
     value = float(value)
     if math.isfinite(value) and value != 0:
         # round first: the explorer's format keeps every digit left of the
@@ -212,8 +218,7 @@ def ratio(name, value, digits=2, glue=True):
     >>> ratio("r", 24560.2, glue=False), ratio("r", 16.9, glue=False), ratio("r", 9.2, glue=False)
     ('25 000', '17', '9.2')
     """
-    if not (isinstance(name, str) and name.isidentifier()):
-        raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'pole_ratio'")
+    _check_name(name, "pole_ratio")
     value = float(value)
     if not (math.isfinite(value) and value > 0):
         raise ValueError(f"value = {value!r} must be a positive ratio")
@@ -254,8 +259,7 @@ def poles(name, points, unit="1/s", glue=True):
     >>> poles("p", [-2.12 + 7.61j, -2.12 - 7.61j, -59.2], glue=False)
     '−2.12 ± 7.61j, −59.2 1/s'
     """
-    if not (isinstance(name, str) and name.isidentifier()):
-        raise ValueError(f"name = {name!r} must be a Python identifier, e.g. 'qcar_bounce'")
+    _check_name(name, "qcar_bounce")
     result = _pole_text(np.asarray(points, dtype=complex), unit)
     if glue:
         _glue(name, result)
@@ -347,9 +351,7 @@ def numbers(name_prefix, model, output=None, input=None, amplitude=None, glue=Tr
     from ee3002.metrics import key_numbers, modes
     from ee3002.plots import step_timepts
 
-    if not (isinstance(name_prefix, str) and name_prefix.isidentifier()):
-        raise ValueError(f"name_prefix = {name_prefix!r} must be a Python identifier, "
-                         "e.g. 'car'")
+    _check_name(name_prefix, "car", "name_prefix")
     output = model._check_signal(output, "output")
     input = model._check_signal(input, "input")
     amplitude = float(model.step_amplitude if amplitude is None else amplitude)
