@@ -585,6 +585,7 @@ def sentences(numbers, unit, input_unit, meaning=None):
     """
     n, e = numbers, engineering
     kind = n["behaviour"]
+    dt = n["t_final"] / (N_POINTS - 1)   # the sample interval [s]
     out = []
     if kind == "flat":
         out.append(f"no step: the output stays at {e(0, unit)}")
@@ -597,7 +598,7 @@ def sentences(numbers, unit, input_unit, meaning=None):
             text += (f"; jumps at t = 0 to {e(n['jump'], unit)} (direct feed-through: "
                      "no rise time)")
         elif n["rise_time"] == 0:
-            text += f"; rises within one sample interval (< {e(n['t_final'] / (N_POINTS - 1), 's')})"
+            text += f"; rises within one sample interval (< {e(dt, 's')})"
         elif n["rise_time"] is not None:
             text += f"; rise time (10–90 %) {e(n['rise_time'], 's')}"
         if n["settled"] and n["settling_time"] is not None:
@@ -621,7 +622,6 @@ def sentences(numbers, unit, input_unit, meaning=None):
         out.append(f"saturates: reaches the {e(n['steady_state'], unit)} rail at "
                    f"t = {e(n['saturation_time'], 's')} and stays there")
     if kind not in ("flat", "static") and n["peak"] is not None:
-        dt = n["t_final"] / (N_POINTS - 1)
         if 0 < n["peak_time"] <= dt * (1 + 1e-9):
             # a peak faster than the grid (the motor's current, τ = 688 ns on a
             # 200 µs grid): the samples do not say when within the interval

@@ -632,13 +632,14 @@
 
   /** Port of ee3002.explorer_description.sentences. */
   function sentences(n, unit, inputUnit, meaning) {
-    const e = engineering, kind = n.behaviour, out = [];
+    // the sample interval: the window over N_POINTS - 1 = 1000 intervals
+    const e = engineering, kind = n.behaviour, out = [], dt = n.t_final / 1000;
     if (kind === "flat") out.push(`no step: the output stays at ${e(0, unit)}`);
     else if (kind === "static") out.push(`static gain: the output is ${e(n.steady_state, unit)} at once (no dynamics: no rise or settling time)`);
     else if (kind === "settles") {
       let text = `steady state ${e(n.steady_state, unit)}`;
       if (n.jump !== null && n.rise_time === 0) text += `; jumps at t = 0 to ${e(n.jump, unit)} (direct feed-through: no rise time)`;
-      else if (n.rise_time === 0) text += `; rises within one sample interval (< ${e(n.t_final / 1000, "s")})`;
+      else if (n.rise_time === 0) text += `; rises within one sample interval (< ${e(dt, "s")})`;
       else if (n.rise_time !== null) text += `; rise time (10–90 %) ${e(n.rise_time, "s")}`;
       if (n.settled && n.settling_time !== null) text += `; settling time (2 %) ${e(n.settling_time, "s")}`;
       else if (n.steady_state !== 0) text += `; not yet within 2 % at the end of the ${e(n.t_final, "s")} window`;
@@ -653,7 +654,6 @@
     else if (kind === "saturates") out.push(`saturates: reaches the ${e(n.steady_state, unit)} rail at t = ${e(n.saturation_time, "s")} and stays there`);
     // a peak faster than the grid (the motor's current): not when within it
     if (kind !== "flat" && kind !== "static" && n.peak !== null) {
-      const dt = n.t_final / 1000;
       out[out.length - 1] += `; peak ${e(n.peak, unit)} ` + (n.peak_time > 0 && n.peak_time <= dt * (1 + 1e-9)
         ? `within the first sample interval (t ≤ ${e(dt, "s")})` : `at t = ${e(n.peak_time, "s")}`);
     }
