@@ -571,7 +571,7 @@ class Explorer:
         grid's limits, the pole-zero map's frame."""
         if piece is self.pz_axes:
             return getattr(self, "_pz_frame", None)
-        if piece in self._grid_limits:
+        if piece in self._grids.values():
             return self._grid_limits[piece]
         return tuple(piece.get_view_interval()), piece.label.get_text()
 
