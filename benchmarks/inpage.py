@@ -7,8 +7,10 @@ positions spread over each range.  One move is timed in the page with
 ``input`` event to the end of a forced style and layout of the page.
 ``explorer.js`` redraws synchronously in its ``input`` handler (it does not
 defer to ``requestAnimationFrame``), so that interval holds the whole
-update: both curves computed, the SVG polyline and axes rewritten, the key
-numbers updated and laid out.  Painting the pixels is not included.
+update: the curves computed, every plot's canvas drawn again (axes, ticks,
+curves, pole-zero marks), the key numbers updated and laid out.  The
+rasterising of the canvases' drawing and painting the page are not
+included (they happen in the frame after it).
 """
 
 from __future__ import annotations
@@ -71,7 +73,7 @@ def run(site=None, log=print, moves=MOVES):
             page.on("pageerror", lambda exc: errors.append(str(exc)))
             page.goto(f"{base}/notebooks/{path.name}", wait_until="load")
             page.wait_for_function("Array.from(document.querySelectorAll('div.ee3002-explorer'))"
-                                   ".every(e => e.querySelector('svg'))")
+                                   ".every(e => e.querySelector('canvas'))")
             ids = page.eval_on_selector_all("div.ee3002-explorer", "els => els.map(e => e.id)")
             specs = page.eval_on_selector_all(
                 "div.ee3002-explorer",

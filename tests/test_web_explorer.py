@@ -384,7 +384,7 @@ def browser_page(tmp_path, specs, width=1000):
 
 
 #: After random slider moves: every explorer's data-* contract, every
-#: polyline point inside its frame (a curve is never hidden by it), and the
+#: curve point drawn inside its frame (a curve is never hidden by it), and the
 #: data-key values equal to a fresh evaluate() of the page's own values.
 CONTRACT_PROBE = r"""
 ({moves}) => {
@@ -418,16 +418,15 @@ CONTRACT_PROBE = r"""
         v = v === null ? "" : Array.isArray(v) ? JSON.stringify(v) : String(v);
         if (d.dataset.value !== v) problems.push(`explorer ${e} move ${move}: ${d.dataset.key} ${d.dataset.value} != ${v}`);
       }
-      el.querySelectorAll("svg").forEach(svg => {
-        const rects = Array.from(svg.querySelectorAll("rect.ee-axis"));
-        svg.querySelectorAll("polyline").forEach(line => {
-          const pts = line.getAttribute("points").trim().split(/\s+/).map(p => p.split(",").map(Number));
-          const inside = rects.some(rc => {
-            const x = +rc.getAttribute("x"), y = +rc.getAttribute("y"), w = +rc.getAttribute("width"), h = +rc.getAttribute("height");
-            return pts.every(([px, py]) => px >= x - 0.05 && px <= x + w + 0.05 && py >= y - 0.05 && py <= y + h + 0.05);
-          });
+      el.querySelectorAll("canvas").forEach(canvas => {
+        const plot = canvas.eePlot;
+        for (const xy of plot.curves) {
+          if (!xy) { problems.push(`explorer ${e} move ${move}: a curve was not drawn`); continue; }
+          const [xs, ys] = xy;
+          const inside = plot.boxes.some(b => xs.every((x, k) => x >= b.x0 - 1e-9 && x <= b.x1 + 1e-9
+            && ys[k] >= b.y1 - 1e-9 && ys[k] <= b.y0 + 1e-9));
           if (!inside) problems.push(`explorer ${e} move ${move}: a curve leaves its frame`);
-        });
+        }
       });
     }
     el.querySelector("button").click();

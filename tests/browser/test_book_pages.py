@@ -112,9 +112,9 @@ def test_maths_font_holds_every_character_of_the_formulas():
 EXPLORER_PAGES = [p for p in PAGES if p.startswith("notebooks/")]
 
 STATE_JS = """(el) => ({
-  // the whole plot: curves, and the axes' ticks (autoscaling can keep a
-  // curve's pixels while its numbers change, as for t^2/(2I))
-  curves: el.querySelector('svg').innerHTML,
+  // the first plot's pixels: curves, and the axes' ticks (autoscaling can
+  // keep a curve's pixels while its numbers change, as for t^2/(2I))
+  curves: el.querySelector('canvas').toDataURL(),
   numbers: (el.querySelector('[aria-live]') || {}).textContent,
   readouts: Array.from(el.querySelectorAll('output')).map(o => o.textContent),
 })"""

@@ -131,7 +131,7 @@ def test_page_key_numbers_equal_pythons(watched, site, name):
 #: text on screen.
 PHONE_JS = """() => Array.from(document.querySelectorAll('div.ee3002-explorer')).map(el => {
   const box = el.getBoundingClientRect(), out = [];
-  for (const node of el.querySelectorAll('label, output, button, input, li, svg, p, data')) {
+  for (const node of el.querySelectorAll('label, output, button, input, li, svg, canvas, p, data')) {
     if (node.hidden || node.closest('[hidden]')) continue;
     const r = node.getBoundingClientRect();
     if (r.width === 0 && r.height === 0) continue;
@@ -140,10 +140,10 @@ PHONE_JS = """() => Array.from(document.querySelectorAll('div.ee3002-explorer'))
   const inner = el.querySelector('.ee-controls').getBoundingClientRect().width;
   const sliders = Array.from(el.querySelectorAll('input[type=range]')).filter(i => !i.hidden).map(i => i.getBoundingClientRect().width);
   let smallest = Infinity;
-  for (const t of el.querySelectorAll('svg text')) {
-    if (!t.textContent.trim()) continue;
-    const size = parseFloat(getComputedStyle(t).fontSize), m = t.getScreenCTM();
-    smallest = Math.min(smallest, size * Math.hypot(m.a, m.b));
+  // a plot's text is data-font-size drawing units (at least) on a canvas
+  // data-width units wide
+  for (const c of el.querySelectorAll('canvas')) {
+    smallest = Math.min(smallest, c.dataset.fontSize * c.getBoundingClientRect().width / c.dataset.width);
   }
   return {id: el.id, outside: out, inner, narrowest: Math.min(...sliders), smallest,
           width: box.width, page: document.documentElement.clientWidth};
@@ -170,19 +170,40 @@ def _luminance(rgb):
 def test_dark_mode_follows_the_theme(watched, site, screenshot, name):
     view = open_page(watched, site, name, color_scheme="dark")
     page = view.page
+    # the theme switched to light and back: the plots' canvases are drawn again
+    page.evaluate("document.documentElement.dataset.theme = 'light'")
+    light = page.evaluate(COLOURS_JS)
+    assert all(_luminance(c["ink"]) < 0.4 for c in light), (name, light)
     page.evaluate("document.documentElement.dataset.theme = 'dark'")
-    colours = page.evaluate("""() => Array.from(document.querySelectorAll('div.ee3002-explorer')).map(el => {
+    colours = page.evaluate(COLOURS_JS)
+    for c in colours:
+        assert _luminance(c["bg"]) < 0.25 and _luminance(c["pbg"]) < 0.25, (name, c)
+        assert _luminance(c["text"]) > 0.6, (name, c)
+        assert c["count"] > 500 and _luminance(c["ink"]) > 0.6, (name, c)
+    screenshot(page, "explorer-dark-" + name.removesuffix(".html"))
+
+
+#: Colours of each explorer: its background and its output cell's, its text
+#: and the plots' ink.
+COLOURS_JS = """() => Array.from(document.querySelectorAll('div.ee3002-explorer')).map(el => {
       let node = el, bg = 'rgba(0, 0, 0, 0)';
       while (node && (bg === 'rgba(0, 0, 0, 0)' || bg === 'transparent')) { bg = getComputedStyle(node).backgroundColor; node = node.parentElement; }
       const parent = el.closest('.cell_output, .output') || el.parentElement;
       let pbg = 'rgba(0, 0, 0, 0)', p = parent;
       while (p && (pbg === 'rgba(0, 0, 0, 0)' || pbg === 'transparent')) { pbg = getComputedStyle(p).backgroundColor; p = p.parentElement; }
-      return {bg, pbg, text: getComputedStyle(el).color};
-    })""")
-    for c in colours:
-        assert _luminance(c["bg"]) < 0.25 and _luminance(c["pbg"]) < 0.25, (name, c)
-        assert _luminance(c["text"]) > 0.6, (name, c)
-    screenshot(page, "explorer-dark-" + name.removesuffix(".html"))
+      // the plots' ink: the mean colour of their opaque greyish pixels (the
+      // frames and the text; the curves are coloured, the grid faint)
+      let sum = [0, 0, 0], count = 0;
+      for (const c of el.querySelectorAll('canvas')) {
+        const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        for (let i = 0; i < d.length; i += 4) {
+          if (d[i + 3] > 200 && Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) < 24) {
+            sum = sum.map((v, k) => v + d[i + k]); count++;
+          }
+        }
+      }
+      return {bg, pbg, text: getComputedStyle(el).color, ink: `rgb(${sum.map(v => v / count).join(', ')})`, count};
+    })"""
 
 
 # ------------------------------------------------------- the pages' prompts

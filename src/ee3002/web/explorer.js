@@ -9,7 +9,7 @@
  * python's); poles and zeros as the eigenvalues of companion matrices
  * (balancing, then Hessenberg QR: EISPACK's hqr); key numbers, the time
  * window and the words by ports of ee3002.metrics and
- * ee3002.explorer_description.  mount() builds the sliders, SVG plots
+ * ee3002.explorer_description.  mount() builds the sliders, canvas plots
  * (step responses, a log-polar pole-zero map, a Bode view) and the key
  * numbers as text and as data-key elements.  No network, no fonts, no
  * libraries.
@@ -129,9 +129,12 @@
 
 
   // ---------------------------------------------------------------- responses
+  let lastGrid = null;
   function timeGrid(tFinal, count) {
-    // numpy.linspace(0, tFinal, count), bit for bit
+    // numpy.linspace(0, tFinal, count), bit for bit; the last one kept
+    if (lastGrid && lastGrid[0] === tFinal && lastGrid[1].length === count) return lastGrid[1];
     const step = tFinal / (count - 1), t = new Float64Array(count);
+    lastGrid = [tFinal, t];
     for (let k = 0; k < count; k++) t[k] = k * step;
     t[count - 1] = tFinal;
     return t;
@@ -233,7 +236,9 @@
         for (let j = 0; j < n; j++) s += E[i * m + j] * x[j];
         next[i] = s;
       }
-      [x, next] = [next, x];
+      const swap = x;
+      x = next;
+      next = swap;
       for (let o = 0; o < k; o++) {
         let s = du[o];
         const c = C[o];
@@ -347,7 +352,19 @@
   /** Roots of c[0] s^n + ... + c[n] as [[re, im], ...], as numpy.roots:
    * trailing zero coefficients give roots at 0, the rest are the
    * eigenvalues of the balanced companion matrix. */
+  // The last roots found, by coefficients: a model's outputs share their
+  // denominator, and a move changes few of a spec's polynomials.
+  const rootsFound = new Map();
   function roots(coeffs) {
+    const key = coeffs.join();
+    let found = rootsFound.get(key);
+    if (!found) {
+      if (rootsFound.size > 64) rootsFound.clear();
+      rootsFound.set(key, found = polynomialRoots(coeffs));
+    }
+    return found.map(p => p.slice());
+  }
+  function polynomialRoots(coeffs) {
     let c = Array.from(coeffs, Number), lead = 0;
     while (lead < c.length && c[lead] === 0) lead++;
     c = c.slice(lead);
@@ -719,41 +736,37 @@
   const KEYS = ["behaviour", "steady_state", "settled", "rise_time", "settling_time", "overshoot",
     "peak", "peak_time", "jump", "dc_gain", "poles", "zeros", "final_rate", "rate_order",
     "frequency", "saturated", "saturation_time", "stop_time", "t_final"];
+  // "&" stands for the explorer's class
   const CSS = `
-.ee3002-explorer{--ee-c0:#1f77b4;--ee-c1:#d95f02;--ee-c2:#2ca02c;--ee-c3:#9467bd;--ee-accent:#1f6fb4;
+&{--ee-c0:#1f77b4;--ee-c1:#d95f02;--ee-c2:#2ca02c;--ee-c3:#9467bd;--ee-accent:#1f6fb4;
  max-width:60rem;margin:1em 0;padding:.6em .8em;border:1px solid rgba(127,127,127,.45);border-radius:.4em;box-sizing:border-box;overflow-wrap:anywhere}
-html[data-theme=dark] .ee3002-explorer{--ee-c0:#5fb0ec;--ee-c1:#f28e2b;--ee-c2:#59c259;--ee-c3:#b89ae0;--ee-accent:#6cb4f0;
+html[data-theme=dark] &{--ee-c0:#5fb0ec;--ee-c1:#f28e2b;--ee-c2:#59c259;--ee-c3:#b89ae0;--ee-accent:#6cb4f0;
  color-scheme:dark;background:var(--pst-color-background,#121212);color:var(--pst-color-text-base,#ced6dd)}
 html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .output:has(> .ee3002-explorer){background:transparent!important}
-.ee3002-explorer .ee-title{font-weight:600;margin:0 0 .5em}
-.ee3002-explorer .ee-controls{display:grid;grid-template-columns:max-content minmax(6em,1fr) max-content;gap:.15em .8em;align-items:center}
-.ee3002-explorer label{white-space:nowrap}
-.ee3002-explorer input[type=range]{width:100%;margin:0;accent-color:var(--ee-accent)}
-.ee3002-explorer input[type=number]{width:7em;font:inherit;color:inherit;background:transparent;border:1px solid rgba(127,127,127,.6);border-radius:.2em}
-.ee3002-explorer input:focus-visible,.ee3002-explorer button:focus-visible{outline:2px solid var(--ee-accent);outline-offset:2px}
-.ee3002-explorer output{font-variant-numeric:tabular-nums;white-space:nowrap}
-.ee3002-explorer .ee-row{display:flex;flex-wrap:wrap;gap:.4em 1.2em;align-items:center;margin:.4em 0 0}
-.ee3002-explorer button{font:inherit;padding:.15em .9em;color:inherit;background:transparent;border:1px solid currentColor;border-radius:.3em;cursor:pointer}
-.ee3002-explorer .ee-plots{display:flex;flex-wrap:wrap;gap:.3em .8em;margin-top:.4em}
-.ee3002-explorer .ee-step{min-width:0}.ee3002-explorer .ee-pz{flex:1 1 12em;min-width:0;max-width:22em}.ee3002-explorer .ee-bode{flex:1 1 100%}
-.ee3002-explorer svg{display:block;width:100%;height:auto;overflow:visible}
-.ee3002-explorer svg text{fill:currentColor;font-size:12px}
-.ee3002-explorer .ee-axis{stroke:currentColor;fill:none}
-.ee3002-explorer .ee-grid{stroke:currentColor;stroke-opacity:.15}
-.ee3002-explorer .ee-faint{stroke:currentColor;stroke-opacity:.35;fill:none}
-.ee3002-explorer .ee-curve{fill:none;stroke-width:2;stroke-linejoin:round}
-.ee3002-explorer .ee-c0{stroke:var(--ee-c0)}.ee3002-explorer .ee-c1{stroke:var(--ee-c1);stroke-dasharray:8 4}
-.ee3002-explorer .ee-c2{stroke:var(--ee-c2);stroke-dasharray:2 3}.ee3002-explorer .ee-c3{stroke:var(--ee-c3);stroke-dasharray:9 3 2 3}
-.ee3002-explorer .ee-pole{stroke:var(--ee-c1);stroke-width:2.2;fill:none}.ee3002-explorer .ee-zero{stroke:var(--ee-c0);stroke-width:2;fill:none}
-.ee3002-explorer .ee-legend{list-style:none;margin:.2em 0 0;padding:0;display:flex;flex-wrap:wrap;gap:0 1.2em;font-size:.9em}
-.ee3002-explorer .ee-legend svg{display:inline;width:28px;height:10px;vertical-align:middle;margin-right:.3em}
-.ee3002-explorer .ee-numbers{margin:.5em 0 0;padding-left:1.2em}.ee3002-explorer .ee-numbers small{display:block;opacity:.85}
-.ee3002-explorer .ee-box{margin:0;padding:0;border:0}.ee3002-explorer .ee-body{display:flow-root}
-.ee3002-explorer .ee-sized{contain:size layout}
-.ee3002-explorer .ee-slider{display:contents}.ee3002-explorer .ee-steps{flex:2 1 22em;min-width:0;display:grid;gap:.3em}
-@media (max-width:40rem){.ee3002-explorer .ee-controls{display:block}.ee3002-explorer .ee-slider{display:grid;grid-template-columns:1fr max-content;gap:0 .5em;margin:.1em 0 .35em}
- .ee3002-explorer .ee-slider input[type=range]{grid-column:1/-1;grid-row:2}.ee3002-explorer label{white-space:normal}}
-@media print{.ee3002-explorer .ee-box{contain:none;height:auto!important}}`;
+& .ee-title{font-weight:600;margin:0 0 .5em}
+& .ee-controls{display:grid;grid-template-columns:max-content minmax(6em,1fr) max-content;gap:.15em .8em;align-items:center}
+& label{white-space:nowrap}
+& input[type=range]{width:100%;margin:0;accent-color:var(--ee-accent)}
+& input[type=number]{width:7em;font:inherit;color:inherit;background:transparent;border:1px solid rgba(127,127,127,.6);border-radius:.2em}
+& input:focus-visible,& button:focus-visible{outline:2px solid var(--ee-accent);outline-offset:2px}
+& output{font-variant-numeric:tabular-nums;white-space:nowrap}
+& .ee-row{display:flex;flex-wrap:wrap;gap:.4em 1.2em;align-items:center;margin:.4em 0 0}
+& button{font:inherit;padding:.15em .9em;color:inherit;background:transparent;border:1px solid currentColor;border-radius:.3em;cursor:pointer}
+& .ee-plots{display:flex;flex-wrap:wrap;gap:.3em .8em;margin-top:.4em}
+& .ee-step{min-width:0}& .ee-pz{flex:1 1 12em;min-width:0;max-width:22em}& .ee-bode{flex:1 1 100%}
+& canvas{display:block;width:100%;height:auto}
+& .ee-curve{fill:none;stroke-width:2}
+& .ee-c0{stroke:var(--ee-c0)}& .ee-c1{stroke:var(--ee-c1);stroke-dasharray:8 4}
+& .ee-c2{stroke:var(--ee-c2);stroke-dasharray:2 3}& .ee-c3{stroke:var(--ee-c3);stroke-dasharray:9 3 2 3}
+& .ee-legend{list-style:none;margin:.2em 0 0;padding:0;display:flex;flex-wrap:wrap;gap:0 1.2em;font-size:.9em}
+& .ee-legend svg{display:inline;width:28px;height:10px;vertical-align:middle;margin-right:.3em}
+& .ee-numbers{margin:.5em 0 0;padding-left:1.2em}& .ee-numbers small{display:block;opacity:.85}
+& .ee-box{margin:0;padding:0;border:0}& .ee-body{display:flow-root}
+& .ee-sized{contain:size layout}
+& .ee-slider{display:contents}& .ee-steps{flex:2 1 22em;min-width:0;display:grid;gap:.3em}
+@media (max-width:40rem){& .ee-controls{display:block}& .ee-slider{display:grid;grid-template-columns:1fr max-content;gap:0 .5em;margin:.1em 0 .35em}
+ & .ee-slider input[type=range]{grid-column:1/-1;grid-row:2}& label{white-space:normal}}
+@media print{& .ee-box{contain:none;height:auto!important}}`.replace(/&/g, ".ee3002-explorer");
 
   function el(doc, tag, attrs, children, ns) {
     const e = ns ? doc.createElementNS(ns, tag) : doc.createElement(tag);
@@ -762,13 +775,10 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
     return e;
   }
 
-  function symbolNodes(doc, symbol, ns) {
-    // [base, subscript] as text plus <sub> (HTML) or a shifted <tspan> (SVG)
+  function symbolNodes(doc, symbol) {
+    // [base, subscript] as text plus <sub>
     const [base, sub] = symbol;
-    if (!sub) return [base];
-    if (!ns) return [base, el(doc, "sub", {}, [sub])];
-    return [base, el(doc, "tspan", {"baseline-shift": "sub", "font-size": "10px"}, [sub], ns),
-      el(doc, "tspan", {"baseline-shift": "0"}, ["\u200b"], ns)];
+    return sub ? [base, el(doc, "sub", {}, [sub])] : [base];
   }
 
   // Slider positions 0..STEPS, as ee3002.explorer_description.slider_positions.
@@ -822,65 +832,26 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
     return {factor: Math.pow(10, -3 * group), unit: "×10" + superscript(3 * group) + (unit ? " " + unit : "")};
   }
 
-  /** One plot frame in an SVG: a pool of ticks per axis, updated in place
-   * (nodes are never inserted or removed after building). */
-  function Frame(doc, svg, box, xLog) {
-    const g = el(doc, "g", {}, [], SVG), ticks = {x: [], y: []};
-    svg.append(g);
-    const rect = el(doc, "rect", {class: "ee-axis", x: box.x0, y: box.y1, width: box.x1 - box.x0, height: box.y0 - box.y1}, [], SVG);
-    function tick(axis, k) {
-      let t = ticks[axis][k];
-      if (!t) {
-        const text = doc.createTextNode("");
-        t = {line: el(doc, "line", {class: "ee-grid", x1: 0, x2: 0, y1: 0, y2: 0}, [], SVG),
-          label: el(doc, "text", {x: 0, y: 0, "text-anchor": axis === "x" ? "middle" : "end"}, [text], SVG), text, at: null};
-        ticks[axis].push(t);
-        g.append(t.line, t.label);
-      }
-      return t;
-    }
-    // list of [position px, label]
-    function set(axis, list) {
-      const max = Math.max(list.length, ticks[axis].length, 12);
-      for (let k = 0; k < max; k++) {
-        const t = tick(axis, k), [at, label] = list[k] || [null, ""];
-        if (t.at !== at) {
-          t.at = at;
-          const a = at === null;
-          if (axis === "x") {
-            for (const [n, v] of [["x1", a ? 0 : at], ["x2", a ? 0 : at], ["y1", a ? 0 : box.y0], ["y2", a ? 0 : box.y1]]) t.line.setAttribute(n, v);
-            t.label.setAttribute("x", a ? 0 : at); t.label.setAttribute("y", a ? 0 : box.y0 + 15);
-          } else {
-            for (const [n, v] of [["x1", a ? 0 : box.x0], ["x2", a ? 0 : box.x1], ["y1", a ? 0 : at], ["y2", a ? 0 : at]]) t.line.setAttribute(n, v);
-            t.label.setAttribute("x", a ? 0 : box.x0 - 5); t.label.setAttribute("y", a ? 0 : at + 4);
-          }
-        }
-        if (t.text.data !== label) t.text.data = label;
-      }
-    }
-    const frame = {box, rect, x: null, y: null,
+  /** One plot frame on a canvas: its ticks, [position px, label], per axis
+   * and the mapping of values to pixels; paint() draws it. */
+  function Frame(box, xLog) {
+    const frame = {box, x: null, y: null, ticks: {x: [], y: []},
       setX(lo, hi, scale) {
-        if (frame.x && frame.x.lo === lo && frame.x.hi === hi && frame.x.scale === scale) return false;
         frame.x = {lo, hi, scale};
-        const list = [];
+        const list = frame.ticks.x = [];
         if (xLog) {
           for (let e = Math.ceil(Math.log10(lo) - 1e-9); e <= Math.log10(hi) + 1e-9; e++) list.push([frame.px(Math.pow(10, e)), "10" + superscript(e)]);
         } else {
           const step = niceStep((hi - lo) * scale / 5), dec = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
           for (let k = 0, v = 0; v <= (hi - lo) * scale * (1 + 1e-9); v = (++k) * step) list.push([frame.px(lo + v / scale), v.toFixed(dec)]);
         }
-        set("x", list);
-        return true;
       },
       setY(lim, factor) {
-        if (frame.y && frame.y.lo === lim.lo && frame.y.hi === lim.hi && frame.y.factor === factor) return false;
-        frame.y = Object.assign({factor}, lim);
-        const list = [], dec = Math.max(0, -Math.floor(Math.log10(lim.step * factor) + 1e-9));
+        frame.y = lim;
+        const list = frame.ticks.y = [], dec = Math.max(0, -Math.floor(Math.log10(lim.step * factor) + 1e-9));
         for (let k = 0, v = lim.lo; v <= lim.hi + lim.step / 2; v = lim.lo + (++k) * lim.step) {
           list.push([frame.py(v), minus((v * factor).toFixed(dec).replace(/^-(0\.?0*)$/, "$1"))]);
         }
-        set("y", list);
-        return true;
       },
       px(v) {
         const {lo, hi} = frame.x;
@@ -888,36 +859,105 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
           : box.x0 + (v - lo) / (hi - lo) * (box.x1 - box.x0);
       },
       py(v) { return box.y0 - (v - frame.y.lo) / (frame.y.hi - frame.y.lo) * (box.y0 - box.y1); },
-      /** polyline points of (xs, ys), y clamped to the frame, one decimal;
-       * the inner points of a horizontal run draw nothing and are left out.
-       * The x text is kept per x range, the y text comes from a table of
-       * tenths (number-to-text conversion was most of the cost). */
+      /** [x px, y px] of (xs, ys), y clamped to the frame (a curve on a
+       * limit is drawn on the frame, never outside it); x kept per x range. */
       points(xs, ys) {
-        const n = xs.length, {lo, hi} = frame.y, s = (box.y0 - box.y1) / (hi - lo);
-        const key = frame.x.lo + "," + frame.x.hi + "," + n;
+        const n = xs.length, {lo, hi} = frame.y, s = (box.y0 - box.y1) / (hi - lo), key = frame.x.lo + "," + frame.x.hi + "," + n;
         if (frame.xKey !== key) {
           frame.xKey = key;
-          frame.xText = Array.from(xs, v => Math.round(frame.px(v) * 10) / 10 + ",");
+          frame.xs = new Float64Array(n);
+          for (let k = 0; k < n; k++) frame.xs[k] = frame.px(xs[k]);
         }
-        const xt = frame.xText, rows = frame.rows && frame.rows.length === n ? frame.rows : (frame.rows = new Int32Array(n));
+        const py = new Float64Array(n);
         for (let k = 0; k < n; k++) {
-          let v = ys[k];
-          v = Number.isFinite(v) ? (v < lo ? lo : v > hi ? hi : v) : lo;
-          rows[k] = Math.round((box.y0 - (v - lo) * s) * 10);
+          const v = ys[k];
+          py[k] = box.y0 - ((Number.isFinite(v) ? (v < lo ? lo : v > hi ? hi : v) : lo) - lo) * s;
         }
-        const text = r => TENTHS[r] || String(r / 10);
-        let out = xt[0] + text(rows[0]);
-        for (let k = 1; k < n - 1; k++) {
-          if (rows[k] !== rows[k - 1] || rows[k] !== rows[k + 1]) out += " " + xt[k] + text(rows[k]);
-        }
-        return n > 1 ? out + " " + xt[n - 1] + text(rows[n - 1]) : out;
+        return [frame.xs, py];
+      },
+      paint(g) {
+        const {x0, x1, y0, y1} = box;
+        g.globalAlpha = 0.15;
+        g.beginPath();
+        for (const [at] of frame.ticks.x) { g.moveTo(at, y1); g.lineTo(at, y0); }
+        for (const [at] of frame.ticks.y) { g.moveTo(x0, at); g.lineTo(x1, at); }
+        g.stroke();
+        g.globalAlpha = 1;
+        g.strokeRect(x0, y1, x1 - x0, y0 - y1);
+        g.textAlign = "center";
+        for (const [at, label] of frame.ticks.x) g.fillText(label, at, y0 + 15);
+        g.textAlign = "end";
+        for (const [at, label] of frame.ticks.y) g.fillText(label, x0 - 5, at + 4);
       }};
-    g.append(rect);
     return frame;
   }
 
-  // "0", "0.1", ... "800": y coordinates as text, by tenths of a pixel
-  const TENTHS = Array.from({length: 8001}, (_, i) => String(i / 10));
+  const DASHES = [[], [8, 4], [2, 3], [9, 3, 2, 3]];
+
+  /** A curve [xs, ys] (pixels) in the colour and dash of curve number c. */
+  function stroke(g, [xs, ys], c, ink) {
+    g.save();
+    g.strokeStyle = ink.c[c];
+    g.lineWidth = 2;
+    g.lineJoin = "round";
+    g.setLineDash(DASHES[c]);
+    g.beginPath();
+    // a point less than a pixel right of and half a pixel level with the
+    // last one drawn is left out (the samples are 0.3-0.7 px apart)
+    let x = xs[0], y = ys[0];
+    g.moveTo(x, y);
+    for (let k = 1, n = xs.length - 1; k <= n; k++) {
+      if (k === n || xs[k] - x >= 1 || Math.abs(ys[k] - y) >= 0.5) g.lineTo(x = xs[k], y = ys[k]);
+    }
+    g.stroke();
+    g.restore();
+  }
+
+  /** Text runs [[text, subscript?], ...] centred at (x, y), turned by angle. */
+  function runs(g, parts, x, y, angle, ink) {
+    g.save();
+    g.translate(x, y);
+    g.rotate(angle);
+    g.textAlign = "left";
+    const width = parts.reduce((w, [t, sub]) => { g.font = ink.font[+!!sub]; return w + g.measureText(t).width; }, 0);
+    let at = -width / 2;
+    for (const [t, sub] of parts) {
+      g.font = ink.font[+!!sub];
+      g.fillText(t, at, sub ? 3 : 0);
+      at += g.measureText(t).width;
+    }
+    g.restore();
+  }
+
+  /** A plot: a canvas of W x H drawing units (CSS pixels at full size) whose
+   * backing store follows its size on screen and the device's pixel ratio;
+   * paint(g, ink) is the view's drawing.  Canvas, not SVG: rewriting the
+   * SVG plots (ticks, polylines, pole-zero paths) was over a third of a
+   * slider move, most of it in style and layout (Chromium traces, the DC
+   * motor's two curves and two outputs: 1.8 ms a move, 1.1 ms with no SVG
+   * update); in the book, old and new run alternately, that explorer took
+   * 2.8-5.6 ms a move with SVG plots and 1.7-1.8 ms with canvases. */
+  function Plot(doc, W, H, label, font) {
+    const canvas = el(doc, "canvas", {width: W, height: H, role: "img", "aria-label": label, "data-width": W, "data-font-size": font || 12});
+    const plot = {canvas, W, H, shown: W, paint: null, boxes: [], curves: [],
+      draw(ink, scale) {
+        const g = canvas.getContext("2d");
+        if (!g || !plot.paint) return;
+        const k = Math.max(1, plot.shown / W * scale), w = Math.round(W * k), h = Math.round(H * k);
+        if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+        // every drawing from the context's initial state
+        g.save();
+        g.setTransform(1, 0, 0, 1, 0, 0);
+        g.clearRect(0, 0, w, h);
+        g.setTransform(w / W, 0, 0, h / H, 0, 0);
+        g.font = ink.font[0];
+        g.fillStyle = g.strokeStyle = ink.text;
+        plot.paint(g, ink);
+        g.restore();
+      }};
+    canvas.eePlot = plot;
+    return plot;
+  }
 
   let mounted = 0;
 
@@ -1005,70 +1045,107 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       const width = Math.max(280, element.clientWidth - 24 || 560);
       const wide = width >= 600 && spec.views.includes("poles");
       const W = Math.round(Math.min(720, wide ? width * 0.62 : width)), Wp = Math.round(Math.min(340, wide ? width * 0.34 : width));
-      views = {steps: [], pz: null, bode: null, W};
-      spec.plots.forEach((group, gi) => {
+      views = {steps: [], pz: null, bode: null, plots: []};
+      spec.plots.forEach(group => {
         const H = Math.round(Math.min(300, Math.max(200, W * 0.5)));
         const outs = group.map(n => spec.outputs.findIndex(o => o.name === n));
         const wrap = el(doc, "div", {class: "ee-step"});
         const legend = el(doc, "ul", {class: "ee-legend"});
-        const svg = el(doc, "svg", {viewBox: `0 0 ${W} ${H}`, role: "img", "aria-label":
-          `Plot of ${group.join(", ")}${unitText(spec.outputs[outs[0]].unit)} against time; key numbers below`}, [], SVG);
-        const frame = Frame(doc, svg, {x0: 58, x1: W - 12, y0: H - 38, y1: 8}, false);
-        const xLabel = doc.createTextNode(""), yUnit = doc.createTextNode("");
-        svg.append(el(doc, "text", {x: (58 + W - 12) / 2, y: H - 5, "text-anchor": "middle"}, [xLabel], SVG));
-        const yText = el(doc, "text", {transform: `translate(13 ${(H - 30) / 2}) rotate(-90)`, "text-anchor": "middle"}, [], SVG);
-        outs.forEach((o, j) => { if (j) yText.append(", "); yText.append(...symbolNodes(doc, spec.outputs[o].symbol, SVG)); });
-        yText.append(yUnit);
-        svg.append(yText);
+        const plot = Plot(doc, W, H, `Plot of ${group.join(", ")}${unitText(spec.outputs[outs[0]].unit)} against time; key numbers below`);
+        const frame = Frame({x0: 58, x1: W - 12, y0: H - 38, y1: 8}, false);
+        plot.boxes = [frame.box];
+        const yParts = [];
+        outs.forEach((o, j) => { if (j) yParts.push([", "]); const [base, sub] = spec.outputs[o].symbol; yParts.push([base]); if (sub) yParts.push([sub, 1]); });
         const lines = [];
         spec.curves.forEach((c, ci) => outs.forEach((o, j) => {
-          const cls = "ee-curve ee-c" + (ci + j) % 4;
-          const line = el(doc, "polyline", {class: cls, "data-curve": c.label, "data-output": spec.outputs[o].name}, [], SVG);
-          svg.append(line);
-          lines.push({line, ci, o, drawn: ""});
+          lines.push({ci, o, c: (ci + j) % 4, xy: null});
           if (spec.curves.length > 1 || outs.length > 1) {
-            const sample = el(doc, "svg", {viewBox: "0 0 28 10", "aria-hidden": "true"}, [el(doc, "line", {class: cls, x1: 0, x2: 28, y1: 5, y2: 5}, [], SVG)], SVG);
+            const sample = el(doc, "svg", {viewBox: "0 0 28 10", "aria-hidden": "true"}, [el(doc, "line", {class: "ee-curve ee-c" + (ci + j) % 4, x1: 0, x2: 28, y1: 5, y2: 5}, [], SVG)], SVG);
             const name = (spec.curves.length > 1 ? c.label : "") + (outs.length > 1 ? (spec.curves.length > 1 ? ": " : "") : "");
             const item = el(doc, "li", {}, [sample, name]);
             if (outs.length > 1) item.append(...symbolNodes(doc, spec.outputs[o].symbol));
             legend.append(item);
           }
         }));
+        const view = {frame, lines, yParts, xLabel: "", yUnit: "", unit: spec.outputs[outs[0]].unit};
+        plot.paint = (g, ink) => {
+          frame.paint(g);
+          g.textAlign = "center";
+          g.fillText(view.xLabel, (58 + W - 12) / 2, H - 5);
+          runs(g, yParts.concat([[view.yUnit]]), 13, (H - 30) / 2, -Math.PI / 2, ink);
+          for (const l of lines) if (l.xy) stroke(g, l.xy, l.c, ink);
+          plot.curves = lines.map(l => l.xy);
+        };
         if (legend.children.length) wrap.append(legend);
-        wrap.append(svg);
+        wrap.append(plot.canvas);
         stepsDiv.append(wrap);
-        views.steps.push({frame, lines, xLabel, yUnit, unit: spec.outputs[outs[0]].unit, scaleKey: ""});
+        views.steps.push(view);
+        views.plots.push(plot);
       });
       if (spec.views.includes("poles")) {
         const S = Wp, wrap = el(doc, "div", {class: "ee-pz"}), c = S / 2, R = S / 2 - 14;
-        const svg = el(doc, "svg", {viewBox: `0 0 ${S} ${S + 30}`, role: "img", "aria-label": "log-polar map of the poles (×) and zeros (○); values in the key numbers below"}, [], SVG);
-        const rings = el(doc, "path", {class: "ee-faint", d: ""}, [], SVG);
-        const labels = Array.from({length: 12}, () => el(doc, "text", {x: 0, y: 0, "font-size": "11px"}, [""], SVG));
-        const axes = el(doc, "path", {class: "ee-faint", d: `M${c - R - 6} ${c}H${c + R + 6}M${c} ${c - R - 6}V${c + R + 6}`}, [], SVG);
-        const poles = el(doc, "path", {class: "ee-pole", d: ""}, [], SVG), zeros = el(doc, "path", {class: "ee-zero", d: ""}, [], SVG);
-        const none = doc.createTextNode("");
-        svg.append(axes, rings, ...labels, poles, zeros, el(doc, "text", {x: c, y: c - 8, "text-anchor": "middle"}, [none], SVG),
-          el(doc, "text", {x: 2, y: S + 12}, ["poles × zeros ○, log-polar:"], SVG),
-          el(doc, "text", {x: 2, y: S + 26}, ["a ring a decade (rad/s), left = stable"], SVG));
-        wrap.append(svg);
+        const plot = Plot(doc, S, S + 30, "log-polar map of the poles (×) and zeros (○); values in the key numbers below", 11);
+        const pz = views.pz = {c, R, frame: null, poles: [], zeros: []};
+        plot.paint = (g, ink) => {
+          const [k0, k1] = pz.frame, every = Math.ceil((k1 - k0 + 1) / 4), radius = ring => (INNER + (1 - INNER) * (ring - k0) / (k1 - k0)) * R;
+          g.globalAlpha = 0.35;
+          g.beginPath();
+          g.moveTo(c - R - 6, c); g.lineTo(c + R + 6, c); g.moveTo(c, c - R - 6); g.lineTo(c, c + R + 6);
+          for (let ring = k0; ring <= k1; ring++) {
+            g.moveTo(c + radius(ring), c);
+            g.arc(c, c, radius(ring), 0, 2 * Math.PI);
+          }
+          g.stroke();
+          g.globalAlpha = 1;
+          g.font = ink.font[2];
+          g.textAlign = "left";
+          for (let ring = k0; ring <= k1; ring++) {
+            if ((ring - k0) % every === 0 || ring === k1) g.fillText("10" + superscript(ring), c + 0.71 * radius(ring) + 2, c - 0.71 * radius(ring) - 2);
+          }
+          g.font = ink.font[0];
+          g.lineWidth = 2.2;
+          g.strokeStyle = ink.c[1];
+          g.beginPath();
+          for (const [x, y] of pz.poles) { g.moveTo(x - 5, y - 5); g.lineTo(x + 5, y + 5); g.moveTo(x + 5, y - 5); g.lineTo(x - 5, y + 5); }
+          g.stroke();
+          g.lineWidth = 2;
+          g.strokeStyle = ink.c[0];
+          g.beginPath();
+          for (const [x, y] of pz.zeros) { g.moveTo(x + 5, y); g.arc(x, y, 5, 0, 2 * Math.PI); }
+          g.stroke();
+          g.textAlign = "center";
+          if (!pz.poles.length && !pz.zeros.length) g.fillText("no poles, no zeros", c, c - 8);
+          g.textAlign = "left";
+          g.fillText("poles × zeros ○, log-polar:", 2, S + 12);
+          g.fillText("a ring a decade (rad/s), left = stable", 2, S + 26);
+        };
+        wrap.append(plot.canvas);
         plotsDiv.append(wrap);
-        views.pz = {rings, labels, poles, zeros, none, c, R, frame: null, d: ["", ""]};
+        views.plots.push(plot);
       }
       if (spec.views.includes("bode")) {
         const Wb = Math.round(Math.min(720, width)), H = 200, wrap = el(doc, "div", {class: "ee-bode"});
         const half = width >= 600, Hb = half ? H : 2 * H;
-        const svg = el(doc, "svg", {viewBox: `0 0 ${Wb} ${Hb}`, role: "img", "aria-label": "Bode plot: magnitude and phase of the first output over the main input"}, [], SVG);
+        const plot = Plot(doc, Wb, Hb, "Bode plot: magnitude and phase of the first output over the main input");
         const boxes = half ? [{x0: 52, x1: Wb / 2 - 10, y0: H - 38, y1: 8}, {x0: Wb / 2 + 48, x1: Wb - 10, y0: H - 38, y1: 8}]
           : [{x0: 52, x1: Wb - 10, y0: H - 38, y1: 8}, {x0: 52, x1: Wb - 10, y0: 2 * H - 38, y1: H + 8}];
-        const frames = boxes.map(b => Frame(doc, svg, b, true));
-        const curves = frames.map(() => el(doc, "polyline", {class: "ee-curve ee-c0"}, [], SVG));
-        boxes.forEach((b, k) => svg.append(curves[k],
-          el(doc, "text", {x: (b.x0 + b.x1) / 2, y: b.y0 + 32, "text-anchor": "middle"}, ["ω [rad/s]"], SVG),
-          el(doc, "text", {transform: `translate(${b.x0 - 40} ${(b.y0 + b.y1) / 2}) rotate(-90)`, "text-anchor": "middle"}, [k ? "phase [°]" : "|G(jω)| [dB]"], SVG)));
-        wrap.append(svg);
+        const bodeView = views.bode = {frames: boxes.map(b => Frame(b, true)), xy: [null, null]};
+        plot.boxes = boxes;
+        plot.paint = (g, ink) => {
+          boxes.forEach((b, k) => {
+            bodeView.frames[k].paint(g);
+            g.textAlign = "center";
+            g.fillText("ω [rad/s]", (b.x0 + b.x1) / 2, b.y0 + 32);
+            runs(g, [[k ? "phase [°]" : "|G(jω)| [dB]"]], b.x0 - 40, (b.y0 + b.y1) / 2, -Math.PI / 2, ink);
+            if (bodeView.xy[k]) stroke(g, bodeView.xy[k], 0, ink);
+          });
+          plot.curves = bodeView.xy;
+        };
+        wrap.append(plot.canvas);
         plotsDiv.append(wrap);
-        views.bode = {frames, curves};
+        views.plots.push(plot);
       }
+      watchPlots();
       // key numbers: a sentence list, and machine-readable data elements
       numbersList.textContent = "";
       keysDiv.textContent = "";
@@ -1105,45 +1182,19 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       const tScale = tf <= 5e-5 ? 1e6 : tf <= 0.05 ? 1e3 : 1, tUnit = {1: "s", 1e3: "ms", 1e6: "µs"}[tScale];
       for (const v of views.steps) {
         v.frame.setX(0, tf, tScale);
-        const label = `time t [${tUnit}]`;
-        if (v.xLabel.data !== label) v.xLabel.data = label;
+        v.xLabel = `time t [${tUnit}]`;
         const lim = yLimits(v.lines.map(l => y[l.ci][l.o]));
         const sc = axisScale(Math.max(Math.abs(lim.lo), Math.abs(lim.hi)), v.unit);
         v.frame.setY(lim, sc.factor);
-        const u = sc.unit ? " [" + sc.unit + "]" : "";
-        if (v.yUnit.data !== u) v.yUnit.data = u;
-        for (const l of v.lines) {
-          const pts = v.frame.points(time, y[l.ci][l.o]);
-          if (pts !== l.drawn) l.line.setAttribute("points", l.drawn = pts);
-        }
+        v.yUnit = sc.unit ? " [" + sc.unit + "]" : "";
+        for (const l of v.lines) l.xy = v.frame.points(time, y[l.ci][l.o]);
       }
       const first = numbers[0][0];
       if (views.pz) {
-        const pz = views.pz, frame = logPolarFrame(first.poles.concat(first.zeros));
-        if (!pz.frame || pz.frame[0] !== frame[0] || pz.frame[1] !== frame[1]) {
-          pz.frame = frame;
-          let d = "";
-          const k0 = frame[0], k1 = frame[1];
-          pz.labels.forEach((t, k) => {
-            const ring = k0 + k, r = (INNER + (1 - INNER) * (ring - k0) / (k1 - k0)) * pz.R;
-            if (ring <= k1) {
-              d += `M${pz.c + r} ${pz.c}A${r} ${r} 0 1 0 ${pz.c - r} ${pz.c}A${r} ${r} 0 1 0 ${pz.c + r} ${pz.c}`;
-              t.setAttribute("x", (pz.c + 0.71 * r + 2).toFixed(1));
-              t.setAttribute("y", (pz.c - 0.71 * r - 2).toFixed(1));
-              const every = Math.ceil((k1 - k0 + 1) / 4);
-              t.textContent = (ring - k0) % every === 0 || ring === k1 ? "10" + superscript(ring) : "";
-            } else if (t.textContent) t.textContent = "";
-          });
-          pz.rings.setAttribute("d", d);
-        }
-        const at = p => logPolar(p, pz.frame).map((v, k) => pz.c + (k ? -v : v) * pz.R);
-        let dp = "", dz = "";
-        for (const p of first.poles) { const [x, yy] = at(p); dp += `M${(x - 5).toFixed(1)} ${(yy - 5).toFixed(1)}l10 10m0 -10l-10 10`; }
-        for (const p of first.zeros) { const [x, yy] = at(p); dz += `M${(x + 5).toFixed(1)} ${yy.toFixed(1)}a5 5 0 1 0 -10 0a5 5 0 1 0 10 0`; }
-        const none = first.poles.length + first.zeros.length ? "" : "no poles, no zeros";
-        if (pz.none.data !== none) pz.none.data = none;
-        if (pz.d[0] !== dp) pz.poles.setAttribute("d", pz.d[0] = dp);
-        if (pz.d[1] !== dz) pz.zeros.setAttribute("d", pz.d[1] = dz);
+        const pz = views.pz, frame = pz.frame = logPolarFrame(first.poles.concat(first.zeros));
+        const at = p => logPolar(p, frame).map((v, k) => pz.c + (k ? -v : v) * pz.R);
+        pz.poles = first.poles.map(at);
+        pz.zeros = first.zeros.map(at);
       }
       if (views.bode) {
         const g = result.systems[0][0][0].tf, w = bodeFrequencies(first.poles.concat(first.zeros)), {mag, phase} = bode(g, w);
@@ -1157,10 +1208,10 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
           lo = Math.floor(lo / step + 1e-9) * step; hi = Math.ceil(hi / step - 1e-9) * step;
           f.setX(w[0], w[w.length - 1], 1);
           f.setY({lo, hi, step}, 1);
-          const pts = f.points(w, data);
-          if (views.bode.curves[k].getAttribute("points") !== pts) views.bode.curves[k].setAttribute("points", pts);
+          views.bode.xy[k] = f.points(w, data);
         });
       }
+      paint();
       const inputUnit = spec.inputs[0].unit;
       for (const item of views.items) {
         const n = numbers[item.ci][item.oi], words = sentences(n, spec.outputs[item.oi].unit, inputUnit, spec.stop && spec.stop.meaning);
@@ -1227,6 +1278,44 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
     // follows its content through a ResizeObserver (run before paint); a
     // width change of over 15 % rebuilds the plots at the new size, so that
     // their text stays 12 px on screen.
+    // Colours and font of the plots from the page's CSS (the text colour,
+    // the curves' --ee-c0..3), read when the plots are first painted and
+    // again when the theme changes or the page is printed: never on a move.
+    let ink = null, printing = false, sizes = null;
+    const win = doc.defaultView;
+    function readInk() {
+      const cs = win.getComputedStyle(element), family = cs.fontFamily;
+      ink = {text: cs.color, c: [0, 1, 2, 3].map(k => cs.getPropertyValue("--ee-c" + k).trim()), font: [12, 10, 11].map(px => px + "px " + family)};
+    }
+    const scale = () => (win.devicePixelRatio || 1) * (printing ? 3 : 1);
+    function paint() {
+      if (!ink) readInk();
+      for (const p of views.plots) p.draw(ink, scale());
+    }
+    function repaint() {
+      ink = null;
+      if (views) paint();
+    }
+    // A canvas's backing store follows its width on screen.
+    function watchPlots() {
+      if (typeof ResizeObserver !== "function") return;
+      if (sizes) sizes.disconnect();
+      sizes = new ResizeObserver(entries => {
+        for (const e of entries) {
+          const p = e.target.eePlot, w = e.contentRect.width;
+          if (w && p.shown !== w) { p.shown = w; if (ink) p.draw(ink, scale()); }
+        }
+      });
+      for (const p of views.plots) sizes.observe(p.canvas);
+    }
+    if (win && win.MutationObserver) {
+      new win.MutationObserver(repaint).observe(doc.documentElement, {attributes: true, attributeFilter: ["data-theme", "data-mode"]});
+      const dark = win.matchMedia && win.matchMedia("(prefers-color-scheme: dark)");
+      if (dark && dark.addEventListener) dark.addEventListener("change", repaint);
+      win.addEventListener("beforeprint", () => { printing = true; repaint(); });
+      win.addEventListener("afterprint", () => { printing = false; repaint(); });
+      if (doc.fonts && doc.fonts.addEventListener) doc.fonts.addEventListener("loadingdone", repaint);
+    }
     function watchSize() {
       if (typeof ResizeObserver !== "function") return;
       new ResizeObserver(entries => {
@@ -1240,7 +1329,6 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       }).observe(element);
     }
     defaults();
-    const win = doc.defaultView;
     if (win && typeof win.IntersectionObserver === "function") {
       const near = new win.IntersectionObserver(entries => {
         if (entries.some(e => e.isIntersecting)) draw();
