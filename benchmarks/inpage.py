@@ -11,6 +11,11 @@ update: the curves computed, every plot's canvas drawn again (axes, ticks,
 curves, pole-zero marks), the key numbers updated and laid out.  The
 rasterising of the canvases' drawing and painting the page are not
 included (they happen in the frame after it).
+
+Dragging is measured apart: one ``input`` event a frame (from a
+``requestAnimationFrame`` callback) for ``FRAMES`` frames per explorer, the
+explorer scrolled into view; a frame is missed when its interval from the
+one before is over 25 ms (60 fps gives 16.7 ms), painting included.
 """
 
 from __future__ import annotations
@@ -31,6 +36,8 @@ from common import (
 GOAL = 2e-3
 MOVES = 200
 WARMUP = 20
+FRAMES = 120
+MISSED = 25e-3
 
 _MOVE_SCRIPT = """
 async ({index, moves, warmup}) => {
@@ -57,12 +64,28 @@ async ({index, moves, warmup}) => {
 """
 
 
+_DRAG_SCRIPT = """
+async ({index, frames}) => {
+  const el = document.querySelectorAll('div.ee3002-explorer')[index];
+  el.scrollIntoView();
+  const input = el.querySelector('input[type=range]');
+  const stamps = [];
+  for (let k = 0; k <= frames; k++) {
+    stamps.push(await new Promise(resolve => requestAnimationFrame(resolve)));
+    input.value = String(Math.round(500 + 400 * Math.sin(k / 9)));
+    input.dispatchEvent(new Event('input', {bubbles: true}));
+  }
+  return stamps.slice(1).map((t, k) => t - stamps[k]);
+}
+"""
+
+
 def run(site=None, log=print, moves=MOVES):
     site = find_site(site)
     if site is None:
         log("inpage: no built book (run ./dev build or the book benchmark first)")
         return [Row("2", "in-page explorer update", "—", "no built book", "≤ 2 ms", False)], []
-    rows, notes, per_explorer = [], [], []
+    rows, notes, per_explorer, frames = [], [], [], []
     log(f"inpage: {site}")
     with serve(site) as base, chromium() as browser:
         context = browser.new_context(viewport={"width": 1280, "height": 900})
@@ -90,6 +113,8 @@ def run(site=None, log=print, moves=MOVES):
                     _MOVE_SCRIPT, {"index": index, "moves": moves, "warmup": WARMUP})]
                 per_explorer.append((f"{model} → {output}" + (f" ({curves} curves)"
                                                              if curves > 1 else ""), times))
+                frames.append((per_explorer[-1][0], [t / 1e3 for t in page.evaluate(
+                    _DRAG_SCRIPT, {"index": index, "frames": FRAMES})]))
                 log(f"inpage: {path.stem} #{index} {model} → {output}: median "
                     f"{ms(quantile(times, 0.5))}, p90 {ms(quantile(times, 0.9))}, "
                     f"max {ms(max(times))}")
@@ -106,6 +131,14 @@ def run(site=None, log=print, moves=MOVES):
                     "model", f"{ms(quantile(everything, 0.5))}; worst {worst_label} "
                     f"{ms(quantile(worst, 0.5))}", "≤ 2 ms, worst model included",
                     quantile(worst, 0.5) <= GOAL))
+    intervals = [t for _, times in frames for t in times]
+    missed = sum(t > MISSED for t in intervals)
+    worst_label, worst = max(frames, key=lambda item: sum(t > MISSED for t in item[1]))
+    rows.append(Row("2", f"in-page drag: one `input` a frame ({FRAMES} frames an explorer)",
+                    "frames over 25 ms; median frame", f"{missed} of {len(intervals)}; most: "
+                    f"{worst_label} {sum(t > MISSED for t in worst)}; median "
+                    f"{ms(quantile(intervals, 0.5))}", "60 fps: ≤ 5 % missed",
+                    missed <= 0.05 * len(intervals)))
     if foreign or errors:
         notes.append(f"in-page: {len(foreign)} requests to other origins, page errors: "
                      f"{errors[:3]}")

@@ -476,6 +476,42 @@ def test_explorer_box_is_contained_and_as_tall_as_its_content(tmp_path):
         assert page.errors == []
 
 
+#: Each plot canvas: its width on screen, its backing store's and its
+#: drawing units' (after two frames, so that the ResizeObservers have run).
+CANVAS_SIZES = """async () => {
+  await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+  return Array.from(document.querySelectorAll("canvas")).map(c => ({
+    shown: c.getBoundingClientRect().width, backing: c.width, units: Number(c.dataset.width)}));
+}"""
+
+
+def test_canvases_follow_their_size_and_print_at_three_times(tmp_path):
+    """A plot's backing store is its width on screen (device pixels; never
+    under its drawing units), three times that while the page prints, and
+    follows a resize, drawn again each time."""
+    spec = explorer_spec(ee3002.model("bridged_tee"), views=desc.VIEWS)
+
+    def expected(sizes, factor):
+        return [round(max(c["units"], c["shown"] * factor)) for c in sizes]
+
+    pixels = "() => Array.from(document.querySelectorAll('canvas')).map(c => c.toDataURL())"
+    with browser_page(tmp_path, [spec], width=1000) as page:
+        screen = page.evaluate(CANVAS_SIZES)
+        assert len(screen) == 3   # step response, pole-zero map, Bode
+        assert [c["backing"] for c in screen] == pytest.approx(expected(screen, 1), abs=1)
+        drawn = page.evaluate(pixels)
+        page.evaluate("() => window.dispatchEvent(new Event('beforeprint'))")
+        printed = page.evaluate(CANVAS_SIZES)
+        assert [c["backing"] for c in printed] == pytest.approx(expected(screen, 3), abs=1)
+        page.evaluate("() => window.dispatchEvent(new Event('afterprint'))")
+        assert page.evaluate(CANVAS_SIZES) == screen and page.evaluate(pixels) == drawn
+        page.set_viewport_size({"width": 920, "height": 800})   # under 15 %: no rebuild
+        resized = page.evaluate(CANVAS_SIZES)
+        assert [c["shown"] for c in resized] != [c["shown"] for c in screen]
+        assert [c["backing"] for c in resized] == pytest.approx(expected(resized, 1), abs=1)
+        assert page.errors == []
+
+
 def test_spec_nonlinear_code_computes_state_free_parts_once():
     import sympy as sp
 
