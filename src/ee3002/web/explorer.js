@@ -131,7 +131,8 @@
   // ---------------------------------------------------------------- responses
   let lastGrid = null;
   function timeGrid(tFinal, count) {
-    // numpy.linspace(0, tFinal, count), bit for bit; the last one kept
+    // numpy.linspace(0, tFinal, count), bit for bit; the last one is kept
+    // and returned again (nothing writes to a time grid)
     if (lastGrid && lastGrid[0] === tFinal && lastGrid[1].length === count) return lastGrid[1];
     const step = tFinal / (count - 1), t = new Float64Array(count);
     lastGrid = [tFinal, t];
@@ -349,12 +350,12 @@
     return out;
   }
 
+  // Roots found, by coefficients (at most 65 kept): a model's outputs share
+  // their denominator, and a move changes few of a spec's polynomials.
+  const rootsFound = new Map();
   /** Roots of c[0] s^n + ... + c[n] as [[re, im], ...], as numpy.roots:
    * trailing zero coefficients give roots at 0, the rest are the
    * eigenvalues of the balanced companion matrix. */
-  // The last roots found, by coefficients: a model's outputs share their
-  // denominator, and a move changes few of a spec's polynomials.
-  const rootsFound = new Map();
   function roots(coeffs) {
     const key = coeffs.join();
     let found = rootsFound.get(key);
@@ -892,6 +893,7 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
     return frame;
   }
 
+  // the curves' dashes, as the legend's .ee-c0..3 in CSS
   const DASHES = [[], [8, 4], [2, 3], [9, 3, 2, 3]];
 
   /** A curve [xs, ys] (pixels) in the colour and dash of curve number c. */
@@ -1273,11 +1275,6 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       update();
       watchSize();
     }
-    // Size containment makes the box a relayout boundary: a slider move then
-    // lays out the explorer alone, not the whole page.  The box's height
-    // follows its content through a ResizeObserver (run before paint); a
-    // width change of over 15 % rebuilds the plots at the new size, so that
-    // their text stays 12 px on screen.
     // Colours and font of the plots from the page's CSS (the text colour,
     // the curves' --ee-c0..3), read when the plots are first painted and
     // again when the theme changes or the page is printed: never on a move.
@@ -1316,6 +1313,11 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       win.addEventListener("afterprint", () => { printing = false; repaint(); });
       if (doc.fonts && doc.fonts.addEventListener) doc.fonts.addEventListener("loadingdone", repaint);
     }
+    // Size containment makes the box a relayout boundary: a slider move then
+    // lays out the explorer alone, not the whole page.  The box's height
+    // follows its content through a ResizeObserver (run before paint); a
+    // width change of over 15 % rebuilds the plots at the new size, so that
+    // their text stays 12 px on screen.
     function watchSize() {
       if (typeof ResizeObserver !== "function") return;
       new ResizeObserver(entries => {
