@@ -488,7 +488,8 @@ CANVAS_SIZES = """async () => {
 def test_canvases_follow_their_size_and_print_at_three_times(tmp_path):
     """A plot's backing store is its width on screen (device pixels; never
     under its drawing units), three times that while the page prints, and
-    follows a resize, drawn again each time."""
+    follows a resize, drawn again each time; on a screen of two device
+    pixels a CSS pixel it is twice as large."""
     spec = explorer_spec(ee3002.model("bridged_tee"), views=desc.VIEWS)
 
     def expected(sizes, factor):
@@ -510,6 +511,13 @@ def test_canvases_follow_their_size_and_print_at_three_times(tmp_path):
         assert [c["shown"] for c in resized] != [c["shown"] for c in screen]
         assert [c["backing"] for c in resized] == pytest.approx(expected(resized, 1), abs=1)
         assert page.errors == []
+        # a screen of two device pixels a CSS pixel: twice the backing store
+        sharp = page.context.browser.new_page(viewport={"width": 920, "height": 800},
+                                              device_scale_factor=2)
+        sharp.goto(page.url)
+        double = sharp.evaluate(CANVAS_SIZES)
+        assert [c["shown"] for c in double] == [c["shown"] for c in resized]
+        assert [c["backing"] for c in double] == pytest.approx(expected(double, 2), abs=1)
 
 
 def test_spec_nonlinear_code_computes_state_free_parts_once():

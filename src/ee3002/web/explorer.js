@@ -1312,6 +1312,16 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
       win.addEventListener("beforeprint", () => { printing = true; repaint(); });
       win.addEventListener("afterprint", () => { printing = false; repaint(); });
       if (doc.fonts && doc.fonts.addEventListener) doc.fonts.addEventListener("loadingdone", repaint);
+      // the browser zoomed (or the window moved to another screen): the
+      // device pixel ratio changed, the plots' size in CSS pixels may not
+      // (a zoom that narrows the page also reaches them through their
+      // ResizeObserver; Chromium's device emulation fires no such change,
+      // so only that path and the ratio at load are tested)
+      const ratio = () => {
+        const q = win.matchMedia && win.matchMedia(`(resolution: ${win.devicePixelRatio}dppx)`);
+        if (q && q.addEventListener) q.addEventListener("change", () => { repaint(); ratio(); }, {once: true});
+      };
+      ratio();
     }
     // Size containment makes the box a relayout boundary: a slider move then
     // lays out the explorer alone, not the whole page.  The box's height
