@@ -921,13 +921,13 @@ html[data-theme=dark] .cell_output:has(.ee3002-explorer),html[data-theme=dark] .
     g.translate(x, y);
     g.rotate(angle);
     g.textAlign = "left";
-    const width = parts.reduce((w, [t, sub]) => { g.font = ink.font[+!!sub]; return w + g.measureText(t).width; }, 0);
-    let at = -width / 2;
-    for (const [t, sub] of parts) {
+    const widths = parts.map(([t, sub]) => { g.font = ink.font[+!!sub]; return g.measureText(t).width; });
+    let at = -widths.reduce((a, b) => a + b, 0) / 2;
+    parts.forEach(([t, sub], k) => {
       g.font = ink.font[+!!sub];
       g.fillText(t, at, sub ? 3 : 0);
-      at += g.measureText(t).width;
-    }
+      at += widths[k];
+    });
     g.restore();
   }
 
