@@ -132,13 +132,13 @@ def run(site=None, log=print, moves=MOVES):
                     f"{ms(quantile(worst, 0.5))}", "≤ 2 ms, worst model included",
                     quantile(worst, 0.5) <= GOAL))
     intervals = [t for _, times in frames for t in times]
-    missed = sum(t > MISSED for t in intervals)
-    worst_label, worst = max(frames, key=lambda item: sum(t > MISSED for t in item[1]))
+    missed = [(sum(t > MISSED for t in times), label) for label, times in frames]
+    total = sum(n for n, _ in missed)
+    most, most_label = max(missed, key=lambda item: item[0])
     rows.append(Row("2", f"in-page drag: one `input` a frame ({FRAMES} frames an explorer)",
-                    "frames over 25 ms; median frame", f"{missed} of {len(intervals)}; most: "
-                    f"{worst_label} {sum(t > MISSED for t in worst)}; median "
-                    f"{ms(quantile(intervals, 0.5))}", "60 fps: ≤ 5 % missed",
-                    missed <= 0.05 * len(intervals)))
+                    "frames over 25 ms; median frame", f"{total} of {len(intervals)}; most: "
+                    f"{most_label} {most}; median {ms(quantile(intervals, 0.5))}",
+                    "60 fps: ≤ 5 % missed", total <= 0.05 * len(intervals)))
     if foreign or errors:
         notes.append(f"in-page: {len(foreign)} requests to other origins, page errors: "
                      f"{errors[:3]}")
